@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.15...3.31)
+project(sphsand VERSION ${SKBUILD_PROJECT_VERSION} LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+option(SPHSAND_NATIVE "Compile with -march=native (local or cluster builds only, never wheels)" OFF)
+
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# cmeel-eigen installs under <site-packages>/cmeel.prefix; HINTS are searched before the system
+# prefixes, so a system Eigen (libeigen3-dev) is only the fallback.
+set(_cmeel_hints "")
+foreach(_p IN LISTS CMAKE_PREFIX_PATH)
+  list(APPEND _cmeel_hints "${_p}/cmeel.prefix")
+endforeach()
+find_package(Eigen3 3.3 CONFIG REQUIRED HINTS ${_cmeel_hints})
+message(STATUS "Eigen3 ${Eigen3_VERSION} from ${Eigen3_DIR}")
+
+add_library(sphsand_core STATIC
+  core/src/neighbours.cpp
+  core/src/walls.cpp
+  core/src/simulation.cpp
+  core/src/simsand.cpp
+  core/src/element_driver.cpp)
+target_include_directories(sphsand_core PUBLIC core/include)
+target_link_libraries(sphsand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+set_target_properties(sphsand_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
+if(SPHSAND_NATIVE)
+  target_compile_options(sphsand_core PRIVATE -march=native)
+endif()
+
+# the engine's git revision, baked in at build time (the run record carries it)
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SPHSAND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git status --porcelain --untracked-files=no -- core bindings CMakeLists.txt
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE _dirty ERROR_QUIET)
+if(NOT SPHSAND_GIT_REVISION)
+  set(SPHSAND_GIT_REVISION "unknown")
+elseif(_dirty)
+  set(SPHSAND_GIT_REVISION "${SPHSAND_GIT_REVISION}-dirty")
+endif()
+
+pybind11_add_module(_core MODULE
+  bindings/module.cpp
+  bindings/convert.cpp
+  bindings/register_simulation.cpp
+  bindings/register_models.cpp
+  bindings/register_tools.cpp)
+target_link_libraries(_core PRIVATE sphsand_core)
+target_compile_definitions(_core PRIVATE SPHSAND_GIT_REVISION="${SPHSAND_GIT_REVISION}"
+                                         SPHSAND_VERSION="${SKBUILD_PROJECT_VERSION}")
+install(TARGETS _core DESTINATION sphsand)

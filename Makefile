@@ -1,0 +1,41 @@
+# sphsand: the two set-up commands are `make study` and `make test` (README.md).
+VENV    ?= .venv
+PYTHON  ?= python3
+PY      := $(VENV)/bin/python
+STUDY   ?= quick
+CORES   ?= 2
+SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not -name '*.pyc' 2>/dev/null)
+
+.PHONY: install dev test test-slow study bench clean
+
+install: $(VENV)/.installed
+
+$(VENV)/.installed: $(SOURCES)
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q ".[test,workflow,vtk]"
+	touch $@
+
+# developer install: editable, rebuilt on import after a C++ edit (ecosystem.md 1.5)
+dev:
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q scikit-build-core pybind11 cmeel-eigen ninja
+	$(PY) -m pip install -q --no-build-isolation -Ceditable.rebuild=true -Cbuild-dir=build/dev \
+	  -Ccmake.define.CMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF -e ".[test,workflow,vtk]"
+	touch $(VENV)/.installed
+
+test: install
+	$(PY) -m pytest -q
+
+test-slow: install
+	$(PY) -m pytest -q --runslow -m slow
+
+study: install
+	mkdir -p results/dp_block
+	$(PY) -m sphsand run studies/scenes/dp_block.yaml --out results/dp_block/run.nc
+
+bench: install
+	$(PY) benchmarks/bench_engine.py
+
+clean:
+	rm -rf build results .snakemake

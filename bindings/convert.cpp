@@ -1,0 +1,124 @@
+// Dict -> typed structs (see convert.hpp).
+#include "convert.hpp"
+
+namespace sphsand::bind {
+
+ModelParams model_params(const py::dict& d) {
+  const auto name = need(d, "name").cast<std::string>();
+  if (name == "linear_elastic") {
+    LinearElasticParams p;
+    p.youngs_modulus = num(d, "youngs_modulus");
+    p.poisson_ratio = num(d, "poisson_ratio");
+    return p;
+  }
+  if (name == "drucker_prager") {
+    DruckerPragerParams p;
+    p.youngs_modulus = num(d, "youngs_modulus");
+    p.poisson_ratio = num(d, "poisson_ratio");
+    p.friction_angle = num(d, "friction_angle");
+    p.dilatancy_angle = num(d, "dilatancy_angle");
+    p.cohesion = num(d, "cohesion");
+    return p;
+  }
+  if (name == "simsand") {
+    SimsandParams p;
+    p.bulk_modulus_ref = num(d, "bulk_modulus_ref");
+    p.poisson_ratio = num(d, "poisson_ratio");
+    p.elastic_exponent = num(d, "elastic_exponent");
+    p.friction_angle_cs = num(d, "friction_angle_cs");
+    p.void_ratio_ref = num(d, "void_ratio_ref");
+    p.csl_lambda = num(d, "csl_lambda");
+    p.csl_xi = num(d, "csl_xi");
+    p.dilatancy_constant = num(d, "dilatancy_constant");
+    p.hardening_constant = num(d, "hardening_constant");
+    p.interlocking_peak = num(d, "interlocking_peak");
+    p.interlocking_pt = num(d, "interlocking_pt");
+    p.atmospheric_pressure = num(d, "atmospheric_pressure");
+    p.initial_void_ratio = num(d, "initial_void_ratio");
+    p.min_pressure = num(d, "min_pressure");
+    p.tension_cutoff = num(d, "tension_cutoff");
+    p.void_ratio_lower = num(d, "void_ratio_lower");
+    p.void_ratio_upper = num(d, "void_ratio_upper");
+    p.yield_tolerance = num(d, "yield_tolerance");
+    p.max_substep_strain = num(d, "max_substep_strain");
+    p.max_iterations = static_cast<int>(num(d, "max_iterations"));
+    return p;
+  }
+  throw py::value_error("model.name = '" + name +
+                        "': allowed: linear_elastic, drucker_prager, simsand");
+}
+
+Numerics numerics(const py::dict& d) {
+  Numerics n;
+  n.kernel = kernel_from_name(need(d, "kernel").cast<std::string>());
+  n.h_over_dx = num(d, "h_over_dx");
+  n.cfl = num(d, "cfl");
+  n.force_factor = num(d, "force_factor");
+  n.max_dt = num_or(d, "max_dt", std::numeric_limits<Real>::infinity());
+  n.viscosity_alpha = num(d, "viscosity_alpha");
+  n.viscosity_beta = num(d, "viscosity_beta");
+  n.artificial_stress = need(d, "artificial_stress").cast<bool>();
+  n.artificial_stress_epsilon = num(d, "artificial_stress_epsilon");
+  n.artificial_stress_exponent = num(d, "artificial_stress_exponent");
+  n.gradient_correction = need(d, "gradient_correction").cast<bool>();
+  n.damping = num(d, "damping");
+  n.sort_interval = static_cast<int>(num(d, "sort_interval"));
+  return n;
+}
+
+namespace {
+WallCondition condition(const std::string& s) {
+  if (s == "no_slip") return WallCondition::no_slip;
+  if (s == "free_slip") return WallCondition::free_slip;
+  if (s == "coulomb") return WallCondition::coulomb;
+  throw py::value_error("wall condition = '" + s + "': allowed: no_slip, free_slip, coulomb");
+}
+
+template <int K>
+RowBlock<K> rows(const py::object& o) {
+  if (o.is_none()) return RowBlock<K>();
+  auto a = o.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  if (a.ndim() != 2 || a.shape(1) != K)
+    throw py::value_error("array must have shape (N, " + std::to_string(K) + ")");
+  return Eigen::Map<const RowBlock<K>>(a.data(), a.shape(0), K);
+}
+}  // namespace
+
+template <int D>
+SceneSpec<D> scene_spec(const py::dict& d) {
+  SceneSpec<D> s;
+  s.spacing = num(d, "spacing");
+  s.density = num(d, "density");
+  s.gravity = vec<D>(d, "gravity");
+  const py::dict domain = need(d, "domain");
+  s.domain_lower = vec<D>(domain, "lower");
+  s.domain_upper = vec<D>(domain, "upper");
+  s.numerics = numerics(need(d, "numerics"));
+  s.model = model_params(need(d, "model"));
+  s.positions = rows<D>(need(d, "positions"));
+  if (d.contains("velocities")) s.velocities = rows<D>(d["velocities"]);
+  if (d.contains("stresses")) s.stresses = rows<6>(d["stresses"]);
+  for (const auto& item : need(d, "walls").cast<py::list>()) {
+    const py::dict w = item.cast<py::dict>();
+    WallSpec<D> wall;
+    wall.name = need(w, "name").cast<std::string>();
+    wall.point = vec<D>(w, "point");
+    wall.normal = vec<D>(w, "normal").normalized();
+    wall.lower = vec<D - 1>(w, "lower");
+    wall.upper = vec<D - 1>(w, "upper");
+    wall.condition = condition(need(w, "condition").cast<std::string>());
+    wall.friction = num(w, "friction");
+    wall.velocity = vec<D>(w, "velocity");
+    wall.motion_start = num(w, "motion_start");
+    wall.motion_end = num_or(w, "motion_end", std::numeric_limits<Real>::infinity());
+    wall.removal_time = num_or(w, "removal_time", std::numeric_limits<Real>::infinity());
+    wall.layers = static_cast<int>(num(w, "layers"));
+    s.walls.push_back(wall);
+  }
+  return s;
+}
+
+template SceneSpec<2> scene_spec<2>(const py::dict&);
+template SceneSpec<3> scene_spec<3>(const py::dict&);
+
+}  // namespace sphsand::bind

@@ -1,0 +1,87 @@
+// Model: one constitutive model at one material point (for the element driver and tests).
+#include "convert.hpp"
+#include "register.hpp"
+#include "sphsand/element_driver.hpp"
+#include "sphsand/models/registry.hpp"
+
+namespace sphsand::bind {
+
+namespace {
+State to_state(const std::vector<double>& v) {
+  State s{};
+  for (std::size_t k = 0; k < v.size() && k < static_cast<std::size_t>(kMaxState); ++k) s[k] = v[k];
+  return s;
+}
+std::vector<double> from_state(const State& s) { return {s.begin(), s.end()}; }
+
+const Simsand& as_simsand(const ConstitutiveModel& m) {
+  auto p = dynamic_cast<const Simsand*>(&m);
+  if (!p) throw py::value_error("this function needs a simsand model");
+  return *p;
+}
+
+py::dict driver_result(const ElementPath& r) {
+  py::dict d;
+  d["eps_a"] = r.eps_a;
+  d["eps_v"] = r.eps_v;
+  d["p"] = r.p;
+  d["q"] = r.q;
+  d["stress"] = r.stress;
+  d["state"] = r.state;
+  return d;
+}
+}  // namespace
+
+void register_models(py::module_& m) {
+  using Ptr = std::shared_ptr<ConstitutiveModel>;
+  py::class_<ConstitutiveModel, Ptr>(m, "Model")
+      .def(py::init([](const py::dict& d) { return std::const_pointer_cast<ConstitutiveModel>(make_model(model_params(d))); }))
+      .def_property_readonly("name", &ConstitutiveModel::name)
+      .def_property_readonly("state_names", &ConstitutiveModel::state_names)
+      .def("initial_state", [](const ConstitutiveModel& mdl, const Voigt6& stress, double rho) {
+        return from_state(mdl.initial_state(stress, rho));
+      })
+      .def("update", [](const ConstitutiveModel& mdl, const Voigt6& stress, const Voigt6& de,
+                        const std::vector<double>& state) {
+        Voigt6 s = stress;
+        State st = to_state(state);
+        mdl.update(s, de, st);
+        return py::make_tuple(s, from_state(st));
+      })
+      .def("wave_speed", [](const ConstitutiveModel& mdl, const Voigt6& stress,
+                            const std::vector<double>& state, double rho) {
+        return mdl.wave_speed(stress, to_state(state), rho);
+      })
+      // SIMSAND internals, soil-mechanics convention (compression positive)
+      .def("simsand_evaluate", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
+        const SimsandPoint r = as_simsand(mdl).evaluate(sig, e, ed);
+        py::dict d;
+        d["p"] = r.p; d["q"] = r.q; d["s3"] = r.s3; d["eta"] = r.eta;
+        d["bulk"] = r.bulk; d["shear"] = r.shear; d["e_c"] = r.e_c;
+        d["m_peak"] = r.m_peak; d["m_pt"] = r.m_pt; d["hardening"] = r.hardening; d["f"] = r.f;
+        return d;
+      })
+      .def("simsand_yield_gradient", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
+        return as_simsand(mdl).yield_gradient(sig, e, ed);
+      })
+      .def("simsand_flow_direction", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e) {
+        return as_simsand(mdl).flow_direction(sig, e);
+      })
+      .def("simsand_hardening_modulus", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
+        return as_simsand(mdl).hardening_modulus(sig, e, ed);
+      });
+
+  m.def("element_path", [](const Ptr& model, const std::string& kind, double p0, double total,
+                           double increment, long record_every) {
+        ElementPath r;
+        {
+          py::gil_scoped_release release;
+          r = run_element_path(*model, element_kind_from_name(kind), p0, total, increment, record_every);
+        }
+        return driver_result(r);
+      },
+      py::arg("model"), py::arg("kind"), py::arg("p0"), py::arg("total_strain"),
+      py::arg("increment"), py::arg("record_every") = 1);
+}
+
+}  // namespace sphsand::bind

@@ -1,0 +1,175 @@
+// Simulation2D / Simulation3D: the engine behind the Python class sphsand.Simulation.
+// Particle fields are NumPy views of the engine's storage (no copy), kept alive by the object.
+#include <Python.h>
+
+#include "convert.hpp"
+#include "register.hpp"
+#include "sphsand/simulation.hpp"
+
+namespace sphsand::bind {
+
+namespace {
+
+template <class M>
+py::array view(M& m, std::ptrdiff_t rows, py::handle owner) {
+  constexpr int cols = M::ColsAtCompileTime;
+  if constexpr (cols == 1) {
+    return py::array_t<typename M::Scalar>({rows}, {sizeof(typename M::Scalar)}, m.data(), owner);
+  } else {
+    const std::ptrdiff_t c = m.cols();
+    return py::array_t<typename M::Scalar>({rows, c},
+                                           {sizeof(typename M::Scalar) * c, sizeof(typename M::Scalar)},
+                                           m.data(), owner);
+  }
+}
+
+template <int D>
+void register_dim(py::module_& m, const char* name) {
+  using Sim = Simulation<D>;
+  py::class_<Sim>(m, name)
+      .def(py::init([](const py::dict& d) { return std::make_unique<Sim>(scene_spec<D>(d)); }))
+      .def("step", [](Sim& s) {
+        py::gil_scoped_release release;
+        s.step();
+      })
+      .def(
+          "advance",
+          [](Sim& s, double t_target, long max_steps, py::object progress, long every) {
+            std::function<void(long, Real)> cb;
+            if (!progress.is_none()) {
+              cb = [&progress](long steps, Real time) {
+                py::gil_scoped_acquire acquire;
+                progress(steps, time);
+                if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+              };
+            } else {
+              cb = [](long, Real) {
+                py::gil_scoped_acquire acquire;
+                if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+              };
+            }
+            py::gil_scoped_release release;
+            return s.advance(t_target, max_steps, cb, every);
+          },
+          py::arg("t_target"), py::arg("max_steps"), py::arg("progress") = py::none(),
+          py::arg("every") = 100)
+      .def_property_readonly("time", &Sim::time)
+      .def_property_readonly("dt", &Sim::dt)
+      .def_property_readonly("steps", &Sim::steps)
+      .def_property_readonly("smoothing_length", &Sim::smoothing_length)
+      .def_property_readonly("n_material", [](const Sim& s) { return s.particles().n_soil; })
+      .def_property_readonly("n_total", [](const Sim& s) { return s.particles().n_total; })
+      .def_property_readonly("n_pairs", [](const Sim& s) { return s.pairs().size(); })
+      .def_property_readonly("state_names", [](const Sim& s) { return s.model().state_names(); })
+      .def_property_readonly("model_name", [](const Sim& s) { return s.model().name(); })
+      .def("kinetic_energy", &Sim::kinetic_energy)
+      .def("potential_energy", &Sim::potential_energy)
+      .def("ledger", [](const Sim& s) {
+        const auto& l = s.ledger();
+        py::dict d;
+        d["internal"] = l.internal;
+        d["viscous"] = l.viscous;
+        d["friction"] = l.friction;
+        d["damping"] = l.damping;
+        d["wall"] = l.wall;
+        return d;
+      })
+      .def("set_ledger", [](Sim& s, const py::dict& d) {
+        EnergyLedger l;
+        l.internal = num(d, "internal");
+        l.viscous = num(d, "viscous");
+        l.friction = num(d, "friction");
+        l.damping = num(d, "damping");
+        l.wall = num(d, "wall");
+        s.set_ledger(l);
+      })
+      .def("clock", [](const Sim& s) {
+        const auto c = s.clock();
+        return py::make_tuple(c.time, c.dt, c.dt_previous, c.steps);
+      })
+      .def("set_clock", [](Sim& s, double t, double dt, double dt_prev, long steps) {
+        s.set_clock({t, dt, dt_prev, steps});
+      })
+      .def("velocity_gradient", [](Sim& s) { return s.velocity_gradient(); })
+      .def("zero_velocities", &Sim::zero_velocities)
+      .def("set_damping", &Sim::set_damping)
+      // live views (current storage order; `id` maps rows to original particles)
+      .def_property_readonly("position", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().position, s.particles().n_soil, self);
+      })
+      .def_property_readonly("velocity", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().velocity, s.particles().n_soil, self);
+      })
+      .def_property_readonly("acceleration", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().acceleration, s.particles().n_soil, self);
+      })
+      .def_property_readonly("stress", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().stress, s.particles().n_soil, self);
+      })
+      .def_property_readonly("density", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().density, s.particles().n_soil, self);
+      })
+      .def_property_readonly("mass", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().mass, s.particles().n_soil, self);
+      })
+      .def_property_readonly("state", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().state, s.particles().n_soil, self);
+      })
+      .def_property_readonly("wave_speed", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().wave_speed, s.particles().n_soil, self);
+      })
+      .def_property_readonly("id", [](py::object self) {
+        auto& s = self.cast<Sim&>();
+        return view(s.particles().id, s.particles().n_soil, self);
+      })
+      .def_property_readonly("wall_position", [](const Sim& s) {
+        const auto& p = s.particles();
+        return RowBlock<D>(p.position.bottomRows(p.n_total - p.n_soil));
+      })
+      .def_property_readonly("wall_index", [](const Sim& s) {
+        const auto& p = s.particles();
+        return IndexColumn(p.wall.bottomRows(p.n_total - p.n_soil));
+      })
+      .def("restore", [](Sim& s, const py::dict& d) {
+        // restore the evolving material arrays (checkpoint restart); shapes must match
+        auto& p = s.particles();
+        auto put = [&](auto& block, const char* key) {
+          using B = std::decay_t<decltype(block)>;
+          auto a = need(d, key).template cast<py::array_t<typename B::Scalar, py::array::c_style | py::array::forcecast>>();
+          const std::ptrdiff_t cols = block.cols();
+          if (a.size() != p.n_soil * cols) throw py::value_error(std::string("checkpoint field ") + key + " has the wrong size");
+          std::copy(a.data(), a.data() + a.size(), block.data());
+        };
+        put(p.position, "position");
+        put(p.velocity, "velocity");
+        put(p.acceleration, "acceleration");
+        put(p.stress, "stress");
+        put(p.density, "density");
+        put(p.mass, "mass");
+        put(p.state, "state");
+        put(p.wave_speed, "wave_speed");
+        put(p.id, "id");
+        auto walls = need(d, "wall_position").cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+        const std::ptrdiff_t nw = p.n_total - p.n_soil;
+        if (walls.size() != nw * D) throw py::value_error("checkpoint wall_position has the wrong size");
+        std::copy(walls.data(), walls.data() + walls.size(), p.position.data() + D * p.n_soil);
+      });
+}
+
+}  // namespace
+
+void register_simulation(py::module_& m) {
+  static py::exception<GuardError> guard(m, "GuardError", PyExc_RuntimeError);
+  register_dim<2>(m, "Simulation2D");
+  register_dim<3>(m, "Simulation3D");
+}
+
+}  // namespace sphsand::bind

@@ -1,0 +1,28 @@
+"""sphsand: SPH simulation of granular collapse with the SIMSAND critical-state sand model.
+
+The engine is C++ (`sphsand._core`); this package validates scenes (`config`, `resolve`),
+builds the collapse experiments (`scenes`), runs them (`runner`) and records them (`record`,
+`io`). The material-point driver is `sphsand.element`.
+"""
+
+__version__ = "0.1.0"
+
+from . import _core  # noqa: E402
+from .config import ConfigError, load  # noqa: E402
+from .resolve import resolve  # noqa: E402
+from .simulation import Simulation  # noqa: E402
+
+
+def run(scene, out=None, progress=None, threads=None):
+    """Runs a scene to rest or t_end; returns the record (xarray Dataset), written atomically to
+    `out` (NetCDF) when given."""
+    from . import io, record, runner
+
+    outcome = runner.run(scene, progress=progress, threads=threads)
+    ds = record.build(outcome)
+    if out is not None:
+        io.write_netcdf(ds, out)
+    return ds
+
+
+__all__ = ["ConfigError", "Simulation", "load", "resolve", "run", "__version__"]

@@ -1,0 +1,65 @@
+"""Command line: ``python -m sphsand run SCENE.yaml --out run.nc``.
+
+Exit status: 0 run finished, 1 the run failed a guard (the record is written, marked failed),
+2 the scene is invalid (nothing is written).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+import time
+
+
+def _progress(every_seconds: float = 5.0):
+    log = logging.getLogger("sphsand")
+    last = [0.0]
+
+    def report(steps: int, t: float) -> None:
+        now = time.monotonic()
+        if now - last[0] >= every_seconds:
+            last[0] = now
+            log.info("step %d, t = %.4f s", steps, t)
+
+    return report
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="sphsand", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p_run = sub.add_parser("run", help="run a scene and write its NetCDF record")
+    p_run.add_argument("scene", help="scene YAML file")
+    p_run.add_argument("--out", required=True, help="NetCDF record to write (atomically)")
+    p_run.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: scene / environment)")
+    p_run.add_argument("--quiet", action="store_true")
+    p_check = sub.add_parser("check", help="validate a scene and print the resolved config")
+    p_check.add_argument("scene")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.WARNING if getattr(args, "quiet", False) else logging.INFO,
+                        format="%(asctime)s %(levelname)s %(message)s", stream=sys.stderr)
+
+    from . import ConfigError, io, record, resolve, runner
+
+    try:
+        scene = resolve(args.scene)
+    except ConfigError as exc:
+        print(f"sphsand: invalid scene: {exc}", file=sys.stderr)
+        return 2
+    if args.command == "check":
+        import json
+
+        print(json.dumps(scene.config, indent=2, sort_keys=True))
+        return 0
+    outcome = runner.run(scene, progress=_progress(), threads=args.threads)
+    io.write_netcdf(record.build(outcome), args.out)
+    logging.getLogger("sphsand").info(
+        "%s: %s after %d steps, %.1f s wall", args.out, outcome.stop_reason, outcome.sim.steps, outcome.wall_time)
+    if outcome.failed:
+        print(f"sphsand: run failed: {outcome.error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,36 @@
+"""Atomic NetCDF output: written to a temporary file beside the target and renamed, so a killed
+job never leaves a corrupt or half-written file."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import xarray as xr
+
+
+def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    encoding = {}
+    for name, var in ds.variables.items():
+        if name in ds.coords:
+            encoding[name] = {"_FillValue": None}
+        elif var.dtype.kind == "f" and var.ndim > 0:
+            encoding[name] = {"zlib": True, "complevel": 4, "shuffle": True}
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def open_record(path: str | Path) -> xr.Dataset:
+    """Opens a run record fully loaded (the file is closed afterwards)."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()

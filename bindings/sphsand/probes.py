@@ -1,0 +1,98 @@
+"""What a run measures: energies, the flow front and deposit height, snapshots, energy guard.
+
+Flow front d and deposit height h (documented definition, robust to flying particles):
+  along the flow axis (x), particle coordinates are sorted from the back wall; d is the last
+  coordinate before the first gap wider than `gap` (default 3 dx) with no particle in it, plus
+  dx/2 (the particle's half width). An isolated particle thrown ahead of the front is thus beyond
+  a gap and does not count. h is defined the same way along the vertical axis, from the base.
+  At t = 0 this gives exactly d = di and h = hi for a lattice-filled column.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .simulation import Simulation, stress_invariants
+
+
+class EnergyGrowthError(FloatingPointError):
+    """Kinetic energy grew beyond what gravity and the walls can have supplied."""
+
+
+def connected_extent(coord: np.ndarray, origin: float, spacing: float, gap_factor: float = 3.0) -> float:
+    """Distance from `origin` to the end of the gap-free run of `coord` that starts at the origin."""
+    c = np.sort(np.asarray(coord) - origin)
+    c = c[c >= -spacing]
+    if c.size == 0:
+        return 0.0
+    jumps = np.nonzero(np.diff(c) > gap_factor * spacing)[0]
+    end = c[jumps[0]] if jumps.size else c[-1]
+    return float(end + 0.5 * spacing)
+
+
+class BaseProbe:
+    """Energies and the energy ledger; every scene records these."""
+
+    def __init__(self, scene):
+        self.scene = scene
+
+    def __call__(self, sim: Simulation) -> dict:
+        out = {"kinetic_energy": sim.kinetic_energy(), "potential_energy": sim.potential_energy()}
+        for k, v in sim.ledger().items():
+            out[f"work_{k}"] = v
+        return out
+
+
+class CollapseProbe(BaseProbe):
+    """Adds the normalised runout (d - di)/di and height h/di of a column or channel."""
+
+    def __init__(self, scene):
+        super().__init__(scene)
+        geo = scene.extras["geometry"]
+        self.origin_x = geo["back_x"]
+        self.base_z = geo["base_z"]
+        self.di = geo["di"]
+        self.dx = scene.config["spacing"]
+
+    def __call__(self, sim: Simulation) -> dict:
+        out = super().__call__(sim)
+        x = sim.position
+        d = connected_extent(x[:, 0], self.origin_x, self.dx)
+        h = connected_extent(x[:, -1], self.base_z, self.dx)
+        out["front"] = d
+        out["top"] = h
+        out["runout"] = (d - self.di) / self.di
+        out["height"] = h / self.di
+        return out
+
+
+def for_scene(scene):
+    return CollapseProbe(scene) if "geometry" in scene.extras else BaseProbe(scene)
+
+
+def snapshot(sim: Simulation) -> dict:
+    """Fields at the current time, in the original particle order."""
+    snap = {"time": sim.time, "position": sim.field("position"), "velocity": sim.field("velocity")}
+    p, q = stress_invariants(sim.field("stress"))
+    snap["p"], snap["q"] = p, q
+    for name in sim.state_names:
+        snap[name] = sim.field(name)
+    return snap
+
+
+def check_energy(sim: Simulation, values: dict, release_potential: float, limit: float) -> None:
+    """Guard: the kinetic energy cannot exceed the potential energy released since t = 0 plus
+    the work of the walls, by more than `limit` (relative) of the energy scale of the scene."""
+    released = release_potential - values["potential_energy"]
+    supplied = max(released + max(values.get("work_wall", 0.0), 0.0), 0.0)
+    g = np.linalg.norm(sim.scene.engine["gravity"])
+    z = sim.position[:, -1]
+    scale = max(float(np.sum(sim.mass)) * g * float(z.max() - z.min() + sim.scene.config["spacing"]), 1e-30)
+    initial_ke = sim.initial_kinetic_energy
+    allowed = (1.0 + limit) * (supplied + initial_ke) + limit * scale
+    if values["kinetic_energy"] > allowed:
+        raise EnergyGrowthError(
+            f"step {sim.steps}, t = {sim.time:.6g} s: kinetic energy {values['kinetic_energy']:.6g} J "
+            f"exceeds the energy supplied {supplied + initial_ke:.6g} J by more than {limit:.0%} "
+            "(energy growth: the time step or the scheme is unstable)"
+        )

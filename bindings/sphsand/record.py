@@ -1,0 +1,100 @@
+"""The per-run record: one CF-style xarray Dataset (then one NetCDF file) per run.
+
+Coordinates: `t` = t/tc (tc = sqrt(hi/g) with hi the initial material height; 1 s without
+gravity), `snapshot`, `particle`, `component`. Every variable has `units` and `long_name`;
+the global attributes hold the resolved scene (JSON), engine version and git revision, thread
+count, wall time, steps, particle count and the stop reason.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import xarray as xr
+
+from . import _core, __version__
+
+SERIES_META = {
+    "runout": ("1", "normalized runout (d - di)/di"),
+    "height": ("1", "normalized deposit height h/di"),
+    "front": ("m", "flow front position d from the back wall"),
+    "top": ("m", "deposit height h above the base"),
+    "kinetic_energy": ("J", "kinetic energy of the material (per metre of thickness in 2D)"),
+    "potential_energy": ("J", "gravitational potential energy -sum m g.x"),
+    "work_internal": ("J", "integral of the stress power sum V sigma:D (stored + plastic)"),
+    "work_viscous": ("J", "energy dissipated by artificial viscosity"),
+    "work_friction": ("J", "energy dissipated by wall friction"),
+    "work_damping": ("J", "energy removed by viscous damping"),
+    "work_wall": ("J", "work done on the material by wall pressure forces"),
+}
+
+SNAPSHOT_META = {
+    "position": ("m", "particle position"),
+    "velocity": ("m s-1", "particle velocity"),
+    "p": ("Pa", "mean effective stress p' (compression positive)"),
+    "q": ("Pa", "deviatoric stress q"),
+    "void_ratio": ("1", "void ratio e"),
+    "deviatoric_plastic_strain": ("1", "deviatoric plastic strain eps_d^p"),
+}
+
+
+def characteristic_time(scene) -> float:
+    g = float(np.linalg.norm(scene.engine["gravity"]))
+    if "geometry" in scene.extras:
+        hi = scene.extras["geometry"]["hi"]
+    else:
+        z = scene.engine["positions"][:, -1]
+        hi = float(z.max() - z.min() + scene.config["spacing"])
+    return math.sqrt(hi / g) if g > 0 else 1.0
+
+
+def build(outcome) -> xr.Dataset:
+    sim, scene = outcome.sim, outcome.sim.scene
+    tc = characteristic_time(scene)
+    t = np.asarray(outcome.series.t, dtype=float) / tc
+    ds = xr.Dataset(coords={"t": ("t", t, {"units": "1", "long_name": "normalized time t/tc"})})
+    for name, values in outcome.series.values.items():
+        units, long_name = SERIES_META.get(name, ("1", name))
+        ds[name] = ("t", np.asarray(values, dtype=float), {"units": units, "long_name": long_name})
+    for name in ("runout", "height"):
+        if name in ds:
+            ds[f"{name}_final"] = ((), float(ds[name].values[-1]) if ds.sizes["t"] else np.nan,
+                                   {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
+    ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
+    if outcome.snapshots:
+        dim = scene.dimension
+        ds = ds.assign_coords(
+            snapshot=("snapshot", np.arange(len(outcome.snapshots)), {"units": "1", "long_name": "snapshot index"}),
+            particle=("particle", np.arange(sim.n_material), {"units": "1", "long_name": "original particle index"}),
+            component=("component", ["x", "y", "z"][:dim - 1] + ["z" if dim == 3 else "y"], {"long_name": "vector component"}),
+        )
+        ds["snapshot_t"] = ("snapshot", np.array([s["time"] for s in outcome.snapshots]) / tc,
+                            {"units": "1", "long_name": "snapshot normalized time t/tc"})
+        for name in outcome.snapshots[0]:
+            if name == "time":
+                continue
+            data = np.stack([s[name] for s in outcome.snapshots])
+            dims = ("snapshot", "particle", "component") if data.ndim == 3 else ("snapshot", "particle")
+            units, long_name = SNAPSHOT_META.get(name, ("1", name))
+            ds[name] = (dims, data, {"units": units, "long_name": long_name})
+    ds.attrs.update({
+        "Conventions": "CF-1.8",
+        "title": f"sphsand run: {scene.config.get('name', scene.config.get('scene', 'custom'))}",
+        "source": f"sphsand {__version__}",
+        "engine_version": _core.version,
+        "git_revision": _core.git_revision,
+        "scene": json.dumps(scene.config, sort_keys=True),
+        "derived": json.dumps({k: v for k, v in scene.derived.items()}, sort_keys=True, default=float),
+        "threads": np.int32(sim.threads),
+        "wall_time": float(outcome.wall_time),
+        "steps": np.int32(sim.steps) if sim.steps < 2**31 else float(sim.steps),
+        "n_particles": np.int32(sim.n_material),
+        "stop_reason": outcome.stop_reason,
+        "failed": np.int32(outcome.failed),
+        "error": outcome.error,
+        "geostatic": json.dumps(outcome.geostatic, sort_keys=True, default=float),
+        "model": sim.engine.model_name,
+    })
+    return ds

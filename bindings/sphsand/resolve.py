@@ -1,0 +1,216 @@
+"""Validated scene config -> everything explicit: the resolved config (JSON-serialisable, kept
+in every run record) and the typed engine description (with particle arrays).
+
+Scene templates (``scene: column`` / ``channel``) are expanded first by :mod:`sphsand.scenes`;
+afterwards every scene is a set of bodies and walls.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _core, materials
+from .config import ConfigError, load
+
+WATER_DENSITY = 1000.0  # kg/m^3
+
+
+@dataclass
+class ResolvedScene:
+    config: dict                 #: resolved scene, JSON-serialisable
+    engine: dict                 #: handed to _core.SimulationND
+    dimension: int
+    extras: dict = field(default_factory=dict)  #: template data (column geometry, gate, probes)
+    derived: dict = field(default_factory=dict)  #: resolved walls, particle count, h
+
+
+def resolve_material(config: dict) -> dict:
+    mat = config["material"]
+    name = mat["model"]
+    params: dict = {}
+    density = mat.get("density")
+    if "set" in mat:
+        named = materials.SETS[mat["set"]]
+        if named["model"] != name:
+            raise ConfigError(
+                f"scene: material.set = {mat['set']!r} is a {named['model']} set and contradicts "
+                f"material.model = {name!r}; allowed sets for {name}: "
+                + ", ".join(k for k, v in materials.SETS.items() if v["model"] == name)
+            )
+        params.update(named["parameters"])
+        density = density if density is not None else named.get("density")
+    for k, v in materials.DEFAULTS[name].items():
+        params.setdefault(k, v)
+    params.update(mat.get("parameters", {}))
+    missing = [k for k in materials.REQUIRED[name] if k not in params]
+    if missing:
+        raise ConfigError(
+            f"scene: material.parameters.{missing[0]} is missing; model {name!r} requires "
+            + ", ".join(materials.REQUIRED[name])
+        )
+    if name == "drucker_prager" and params["dilatancy_angle"] > params["friction_angle"]:
+        raise ConfigError(
+            f"scene: material.parameters.dilatancy_angle = {params['dilatancy_angle']} exceeds "
+            f"friction_angle = {params['friction_angle']}; allowed: 0 <= dilatancy_angle <= friction_angle"
+        )
+    if name == "simsand":
+        lo, hi, e0 = params["void_ratio_lower"], params["void_ratio_upper"], params["initial_void_ratio"]
+        if not lo < hi:
+            raise ConfigError(f"scene: material.parameters.void_ratio_lower = {lo} must be < void_ratio_upper = {hi}")
+        if not lo <= e0 <= hi:
+            raise ConfigError(
+                f"scene: material.parameters.initial_void_ratio = {e0} outside the bounds [{lo}, {hi}]"
+            )
+        if density is None:
+            density = mat.get("specific_gravity", 2.65) * WATER_DENSITY / (1.0 + e0)
+    if density is None:
+        raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
+    return {"name": name, "density": float(density), "parameters": params}
+
+
+def _lattice(lower, upper, dx, where: str) -> np.ndarray:
+    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    counts = np.rint((upper - lower) / dx).astype(int)
+    if np.any(upper <= lower):
+        raise ConfigError(f"scene: {where}: upper {upper.tolist()} must exceed lower {lower.tolist()} in every direction")
+    if np.any(counts < 1):
+        raise ConfigError(
+            f"scene: spacing = {dx} is larger than {where} (size {(upper - lower).tolist()}); "
+            "allowed: spacing <= the smallest body size"
+        )
+    axes = [lower[d] + (np.arange(counts[d]) + 0.5) * dx for d in range(len(lower))]
+    grid = np.meshgrid(*axes, indexing="ij")
+    return np.stack([g.ravel() for g in grid], axis=1)
+
+
+def _vector(value, dim: int, key: str) -> list:
+    if len(value) != dim:
+        raise ConfigError(f"scene: {key} = {list(value)} must have {dim} components (dimension = {dim})")
+    return [float(v) for v in value]
+
+
+def _walls(config: dict, dim: int) -> list[dict]:
+    out = []
+    names = set()
+    for k, w in enumerate(config.get("walls", [])):
+        key = f"walls[{k}]"
+        if w["name"] in names:
+            raise ConfigError(f"scene: {key}.name = {w['name']!r} is used twice; allowed: unique names")
+        names.add(w["name"])
+        n = np.array(_vector(w["normal"], dim, key + ".normal"))
+        if np.linalg.norm(n) == 0:
+            raise ConfigError(f"scene: {key}.normal = {n.tolist()} is zero; allowed: a non-zero vector")
+        n = n / np.linalg.norm(n)
+        c0 = np.array(_vector(w["span"][0], dim, key + ".span[0]"))
+        c1 = np.array(_vector(w["span"][1], dim, key + ".span[1]"))
+        if abs(np.dot(c1 - c0, n)) > 1e-9 * max(1.0, np.linalg.norm(c1 - c0)):
+            raise ConfigError(f"scene: {key}.span corners are not on one plane normal to {n.tolist()}")
+        t = np.asarray(_core.wall_tangents(n)).reshape(dim, dim - 1)
+        proj = (c1 - c0) @ t
+        velocity = _vector(w.get("velocity", [0.0] * dim), dim, key + ".velocity")
+        if w["motion_end"] is not None and w["motion_end"] < w["motion_start"]:
+            raise ConfigError(
+                f"scene: {key}.motion_end = {w['motion_end']} is before motion_start = {w['motion_start']}"
+            )
+        out.append({
+            "name": w["name"], "point": c0.tolist(), "normal": n.tolist(),
+            "lower": np.minimum(0.0, proj).tolist(), "upper": np.maximum(0.0, proj).tolist(),
+            "condition": w["condition"], "friction": float(w["friction"]), "velocity": velocity,
+            "motion_start": float(w["motion_start"]), "motion_end": w["motion_end"],
+            "removal_time": w["removal_time"], "layers": int(w["layers"]), "role": w["role"],
+            "span": [c0.tolist(), c1.tolist()],
+        })
+    return out
+
+
+def _inside(point, lower, upper, tol) -> bool:
+    p = np.asarray(point)
+    return bool(np.all(p >= np.asarray(lower) - tol) and np.all(p <= np.asarray(upper) + tol))
+
+
+def resolve(source) -> ResolvedScene:
+    """Scene (path, mapping or loaded config) -> ResolvedScene."""
+    config = load(source)
+    extras: dict = {}
+    if config.get("scene", "custom") != "custom":
+        from . import scenes
+
+        config, extras = scenes.expand(config)
+    dim = int(config["dimension"])
+    for key in ("spacing", "bodies"):
+        if key not in config:
+            raise ConfigError(f"scene: {key} is missing; a custom scene needs spacing, bodies and (optionally) walls")
+    dx = float(config["spacing"])
+    material = resolve_material(config)
+    gravity = _vector(config.get("gravity", [0.0] * (dim - 1) + [-9.81]), dim, "gravity")
+
+    blocks, velocities = [], []
+    for k, body in enumerate(config["bodies"]):
+        lo = _vector(body["box"]["lower"], dim, f"bodies[{k}].box.lower")
+        hi = _vector(body["box"]["upper"], dim, f"bodies[{k}].box.upper")
+        x = _lattice(lo, hi, dx, f"bodies[{k}].box")
+        v = np.zeros_like(x)
+        if "velocity" in body:
+            v += np.array(_vector(body["velocity"], dim, f"bodies[{k}].velocity"))
+        if "angular_velocity" in body:
+            if dim != 2:
+                raise ConfigError(f"scene: bodies[{k}].angular_velocity is only allowed in 2D")
+            c = 0.5 * (np.array(lo) + np.array(hi))
+            w = float(body["angular_velocity"])
+            v[:, 0] += -w * (x[:, 1] - c[1])
+            v[:, 1] += w * (x[:, 0] - c[0])
+        blocks.append(x)
+        velocities.append(v)
+    positions = np.ascontiguousarray(np.concatenate(blocks))
+    vel = np.ascontiguousarray(np.concatenate(velocities))
+    walls = _walls(config, dim)
+
+    if "domain" in config:
+        lower = _vector(config["domain"]["lower"], dim, "domain.lower")
+        upper = _vector(config["domain"]["upper"], dim, "domain.upper")
+        if any(u <= l for l, u in zip(lower, upper)):
+            raise ConfigError(f"scene: domain.upper {upper} must exceed domain.lower {lower}")
+    else:
+        pts = [positions.min(0), positions.max(0)] + [np.array(c) for w in walls for c in w["span"]]
+        lo_b, hi_b = np.min(pts, axis=0), np.max(pts, axis=0)
+        pad = np.max(hi_b - lo_b)
+        lower, upper = (lo_b - pad).tolist(), (hi_b + pad).tolist()
+        config["domain"] = {"lower": lower, "upper": upper}
+    if not (np.all(positions >= np.array(lower)) and np.all(positions <= np.array(upper))):
+        raise ConfigError(f"scene: bodies extend outside domain {lower} .. {upper}")
+    for k, w in enumerate(walls):
+        for c in w["span"]:
+            if not _inside(c, lower, upper, 1e-9):
+                raise ConfigError(
+                    f"scene: walls[{k}] ({w['name']!r}) span corner {c} lies outside the domain "
+                    f"{lower} .. {upper}; allowed: walls inside the domain"
+                )
+
+    numerics = dict(config["numerics"])
+    if "threads" in numerics:
+        numerics.pop("threads")
+    engine = {
+        "spacing": dx, "density": material["density"], "gravity": gravity,
+        "domain": {"lower": lower, "upper": upper},
+        "numerics": numerics,
+        "model": {"name": material["name"], **material["parameters"]},
+        "positions": positions, "velocities": vel,
+        "walls": walls,
+    }
+    if "stresses" in extras:
+        engine["stresses"] = np.ascontiguousarray(extras.pop("stresses"))
+    resolved = copy.deepcopy(config)
+    resolved["material"] = {**config["material"], "density": material["density"], "parameters": material["parameters"]}
+    resolved["gravity"] = gravity
+    derived = {
+        "walls": walls,
+        "n_particles": int(len(positions)),
+        "smoothing_length": numerics["h_over_dx"] * dx,
+    }
+    if not math.isfinite(derived["smoothing_length"]):
+        raise ConfigError("scene: numerics.h_over_dx * spacing is not finite")
+    return ResolvedScene(config=resolved, engine=engine, dimension=dim, extras=extras, derived=derived)

@@ -1,0 +1,153 @@
+"""Runs a scene through its stages and records it.
+
+Stages (Yin et al. 2018, "Rectangular channel ..." section): an optional geostatic stage on
+t in [-max_time, 0) with gravity on, gates closed and viscous damping, until the kinetic energy
+falls below a tolerance (stresses and model state kept, velocities zeroed); then the release at
+t = 0 (walls move or are removed at their times, measured from the release), recorded every
+output interval until the material is at rest or t_end, whichever comes first.
+
+The record is an xarray Dataset (see :mod:`sphsand.record`), written atomically by
+:func:`sphsand.io.write_record`.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time as wallclock
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import probes as probes_mod
+from .simulation import Simulation
+
+log = logging.getLogger("sphsand")
+
+
+@dataclass
+class Series:
+    t: list = field(default_factory=list)
+    values: dict = field(default_factory=dict)
+
+    def add(self, t: float, **vals) -> None:
+        self.t.append(t)
+        for k, v in vals.items():
+            self.values.setdefault(k, []).append(v)
+
+
+@dataclass
+class RunOutcome:
+    sim: Simulation
+    series: Series
+    snapshots: list
+    stop_reason: str
+    wall_time: float
+    geostatic: dict
+    failed: bool = False
+    error: str = ""
+    release_potential: float = 0.0
+
+
+def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
+    """Damped gravity stage on negative times, ending at t = 0 with zero velocities."""
+    z = sim.field("position")[:, -1]
+    height = max(float(z.max() - z.min()), sim.scene.config["spacing"])
+    c_mean = float(np.mean(sim.wave_speed))
+    # c_d = 2 zeta omega_1, omega_1 = pi c / (2 H): the lowest mode of a column on a rigid base
+    damping = 2.0 * spec["damping_ratio"] * math.pi * c_mean / (2.0 * height)
+    mass = float(np.sum(sim.mass))
+    g = float(np.linalg.norm(sim.scene.engine["gravity"]))
+    tol = spec["kinetic_tolerance"] * mass * g * height
+    period = 4.0 * height / max(c_mean, 1e-12)
+    sim.engine.set_clock(-spec["max_time"], sim.dt, 0.0, sim.steps)
+    sim.engine.set_damping(damping)
+    converged, ke = False, float("inf")
+    while sim.time < 0.0:
+        target = min(0.0, sim.time + 0.5 * period)
+        sim.advance(target, progress=progress, every=200)
+        ke = sim.kinetic_energy()
+        # at least two lowest-mode periods, then until the kinetic energy is small
+        if sim.time > -spec["max_time"] + 2 * period and ke < tol:
+            converged = True
+            break
+    elapsed = sim.time + spec["max_time"]
+    sim.engine.set_damping(float(sim.scene.config["numerics"]["damping"]))
+    sim.engine.zero_velocities()
+    sim.engine.set_clock(0.0, sim.dt, 0.0, sim.steps)
+    sim.engine.set_ledger({k: 0.0 for k in ("internal", "viscous", "friction", "damping", "wall")})
+    return {"converged": converged, "duration": elapsed, "kinetic_energy": ke, "damping": damping,
+            "tolerance": tol, "steps": sim.steps}
+
+
+def run(scene, progress=None, threads: int | None = None, checkpoint=None) -> RunOutcome:
+    """Runs a scene (path, mapping or ResolvedScene) to rest or t_end. Never raises for a
+    numerical failure of the run: the outcome is marked failed with the reason."""
+    start = wallclock.perf_counter()
+    sim = Simulation(scene, threads=threads) if checkpoint is None else checkpoint.simulation(scene, threads)
+    cfg = sim.scene.config
+    run_cfg = cfg["run"]
+    probe = probes_mod.for_scene(sim.scene)
+    geo = {}
+    series, snapshots = Series(), []
+    stop_reason, failed, error = "t_end", False, ""
+    try:
+        if checkpoint is not None and checkpoint.resumed:
+            series, snapshots, geo = checkpoint.series, checkpoint.snapshots, checkpoint.geostatic
+        else:
+            if "geostatic" in run_cfg:
+                geo = _geostatic(sim, run_cfg["geostatic"], progress)
+                log.info("geostatic stage: %s", geo)
+            series.add(0.0, **probe(sim))
+            for ts in cfg["output"]["snapshots"]:
+                if ts == 0.0:
+                    snapshots.append(probes_mod.snapshot(sim))
+        release_pe = series.values["potential_energy"][0]
+        t_end, dt_out = run_cfg["t_end"], run_cfg["output_interval"]
+        snap_times = sorted(t for t in cfg["output"]["snapshots"] if 0.0 < t <= t_end)
+        rest = run_cfg.get("rest")
+        quiet_since = None
+        k = len(series.t) - 1
+        while True:
+            t_next = min((k + 1) * dt_out, t_end)
+            pending = [t for t in snap_times if sim.time < t < t_next - 1e-12]
+            for ts in pending:
+                sim.advance(ts, progress=progress)
+                snapshots.append(probes_mod.snapshot(sim))
+            sim.advance(t_next, progress=progress, max_steps=run_cfg["max_steps"] - sim.steps)
+            if any(abs(t_next - ts) < 1e-12 for ts in snap_times):
+                snapshots.append(probes_mod.snapshot(sim))
+            k += 1
+            values = probe(sim)
+            series.add(sim.time, **values)
+            probes_mod.check_energy(sim, values, release_pe, run_cfg["energy_growth_limit"])
+            if checkpoint is not None:
+                checkpoint.maybe_write(sim, series, snapshots, geo)
+            if sim.steps >= run_cfg["max_steps"]:
+                stop_reason = "max_steps"
+                break
+            released = release_pe - values["potential_energy"]
+            if rest is not None and released > 0:
+                if values["kinetic_energy"] < rest["fraction"] * released:
+                    quiet_since = sim.time if quiet_since is None else quiet_since
+                    if sim.time - quiet_since >= rest["hold_time"] - 1e-12:
+                        stop_reason = "rest"
+                        break
+                else:
+                    quiet_since = None
+            if sim.time >= t_end - 1e-12:
+                stop_reason = "t_end"
+                break
+    except Exception as exc:  # guard errors and anything numerical: recorded, not lost
+        from . import _core
+
+        if isinstance(exc, (_core.GuardError, probes_mod.EnergyGrowthError, FloatingPointError)):
+            failed, error, stop_reason = True, str(exc), "failed"
+            log.error("run failed: %s", exc)
+        else:
+            raise
+    if cfg["output"]["final_snapshot"] and not failed:
+        snapshots.append(probes_mod.snapshot(sim))
+    return RunOutcome(sim=sim, series=series, snapshots=snapshots, stop_reason=stop_reason,
+                      wall_time=wallclock.perf_counter() - start, geostatic=geo, failed=failed,
+                      error=error, release_potential=series.values.get("potential_energy", [0.0])[0])

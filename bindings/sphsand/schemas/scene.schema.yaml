@@ -1,0 +1,247 @@
+# Scene schema of sphsand (JSON Schema 2020-12, written in YAML). The single place where every
+# scene key is typed, ranged and documented; the Python boundary (sphsand.config) and the
+# Snakemake workflow (workflow/schemas/study.schema.yaml refers to it) validate against it.
+# Units: SI (m, s, kg, Pa); angles in degrees.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sphsand scene
+type: object
+additionalProperties: false
+required: [material]
+properties:
+  name: {type: string, description: "free label of the scene"}
+  scene:
+    description: "scene template: 'custom' (bodies and walls given here), 'column' or 'channel'"
+    enum: [custom, column, channel]
+    default: custom
+  dimension: {enum: [2, 3], default: 2, description: "2 = plane strain, 3 = 3D"}
+  spacing: {type: number, exclusiveMinimum: 0, maximum: 1, description: "initial particle spacing dx (m)"}
+  gravity:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 3
+    description: "gravity vector (m/s^2); default (0, -9.81) in 2D, (0, 0, -9.81) in 3D"
+  domain:
+    type: object
+    additionalProperties: false
+    required: [lower, upper]
+    description: "box a material particle must stay in (m); leaving it stops the run"
+    properties:
+      lower: {$ref: "#/$defs/point"}
+      upper: {$ref: "#/$defs/point"}
+  material: {$ref: "#/$defs/material"}
+  bodies:
+    type: array
+    minItems: 1
+    items: {$ref: "#/$defs/body"}
+    description: "material blocks filled with particles on a lattice of the given spacing"
+  walls:
+    type: array
+    maxItems: 8
+    items: {$ref: "#/$defs/wall"}
+    default: []
+  column: {$ref: "#/$defs/column"}
+  channel: {$ref: "#/$defs/channel"}
+  numerics: {$ref: "#/$defs/numerics"}
+  run: {$ref: "#/$defs/run"}
+  output: {$ref: "#/$defs/output"}
+
+$defs:
+  point:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 3
+  positive: {type: number, exclusiveMinimum: 0}
+
+  material:
+    type: object
+    additionalProperties: false
+    required: [model]
+    properties:
+      model:
+        enum: [linear_elastic, drucker_prager, simsand]
+        description: "constitutive model"
+      set:
+        enum: [toyoura, bui2008_aluminium]
+        description: "named parameter set; `parameters` override its entries"
+      density:
+        type: number
+        minimum: 100
+        maximum: 20000
+        description: "initial density (kg/m^3); for simsand default specific_gravity * 1000 / (1 + e0)"
+      specific_gravity: {type: number, minimum: 1.5, maximum: 4.0, default: 2.65, description: "G_s of the grains"}
+      parameters: {type: object, default: {}, description: "model parameters (see the model's block)"}
+    allOf:
+      - if: {properties: {model: {const: linear_elastic}}}
+        then: {properties: {parameters: {$ref: "#/$defs/linear_elastic"}}}
+      - if: {properties: {model: {const: drucker_prager}}}
+        then: {properties: {parameters: {$ref: "#/$defs/drucker_prager"}}}
+      - if: {properties: {model: {const: simsand}}}
+        then: {properties: {parameters: {$ref: "#/$defs/simsand"}}}
+
+  linear_elastic:
+    type: object
+    additionalProperties: false
+    properties:
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+
+  drucker_prager:
+    type: object
+    additionalProperties: false
+    properties:
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+      friction_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "phi (deg)"}
+      dilatancy_angle: {type: number, minimum: 0, exclusiveMaximum: 90, default: 0, description: "psi (deg), <= phi"}
+      cohesion: {type: number, minimum: 0, default: 0, description: "c (Pa)"}
+
+  simsand:
+    type: object
+    additionalProperties: false
+    properties:
+      bulk_modulus_ref: {type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "K0 (-)"}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "nu"}
+      elastic_exponent: {type: number, minimum: 0, exclusiveMaximum: 1, description: "n"}
+      friction_angle_cs: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 60, description: "phi_mu (deg)"}
+      void_ratio_ref: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 2.97, description: "e_ref"}
+      csl_lambda: {type: number, minimum: 0, maximum: 1, description: "lambda of the CSL"}
+      csl_xi: {type: number, exclusiveMinimum: 0, maximum: 2, description: "xi of the CSL"}
+      dilatancy_constant: {type: number, exclusiveMinimum: 0, maximum: 10, description: "A_d"}
+      hardening_constant: {type: number, exclusiveMinimum: 0, maximum: 1, description: "k_p"}
+      interlocking_peak: {type: number, minimum: 0, maximum: 20, description: "n_p"}
+      interlocking_pt: {type: number, minimum: 0, maximum: 20, description: "n_d"}
+      atmospheric_pressure: {type: number, minimum: 1.0e4, maximum: 1.0e6, description: "p_at (Pa)"}
+      initial_void_ratio: {type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2, description: "e0"}
+      min_pressure: {type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "stiffness floor p_min (Pa)"}
+      tension_cutoff: {type: number, minimum: 0, maximum: 1.0e5, description: "apex p_t (Pa)"}
+      void_ratio_lower: {type: number, exclusiveMinimum: 0, maximum: 2.9}
+      void_ratio_upper: {type: number, exclusiveMinimum: 0, maximum: 2.9}
+      yield_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+      max_substep_strain: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      max_iterations: {type: integer, minimum: 1, maximum: 1000}
+
+  body:
+    type: object
+    additionalProperties: false
+    required: [box]
+    properties:
+      box:
+        type: object
+        additionalProperties: false
+        required: [lower, upper]
+        properties:
+          lower: {$ref: "#/$defs/point"}
+          upper: {$ref: "#/$defs/point"}
+      velocity: {$ref: "#/$defs/point", description: "initial velocity (m/s)"}
+      angular_velocity: {type: number, description: "initial rigid rotation about the box centre (rad/s, 2D)"}
+
+  wall:
+    type: object
+    additionalProperties: false
+    required: [name, normal, span]
+    properties:
+      name: {type: string, minLength: 1}
+      normal: {$ref: "#/$defs/point", description: "unit normal pointing into the material"}
+      span:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {$ref: "#/$defs/point"}
+        description: "two opposite corners of the wall on its plane (m)"
+      condition: {enum: [no_slip, free_slip, coulomb], default: coulomb}
+      friction: {type: number, minimum: 0, maximum: 10, default: 0.28, description: "Coulomb mu"}
+      velocity: {$ref: "#/$defs/point", description: "prescribed velocity (m/s), default zero"}
+      motion_start: {type: number, minimum: 0, default: 0, description: "time the motion starts (s, after release)"}
+      motion_end: {type: [number, "null"], minimum: 0, default: null}
+      removal_time: {type: [number, "null"], minimum: 0, default: null, description: "time the wall is removed (s, after release)"}
+      layers: {type: integer, minimum: 1, maximum: 8, default: 3, description: "dummy particle layers"}
+      role: {enum: [fixed, gate], default: fixed, description: "a gate is closed during the geostatic stage and released afterwards"}
+
+  column:
+    type: object
+    additionalProperties: false
+    required: [aspect_ratio]
+    description: "granular column against a back wall, held by a gate (Yin et al. 2018, Figs. 7-14)"
+    properties:
+      aspect_ratio: {type: number, exclusiveMinimum: 0, maximum: 20, description: "a = hi / di"}
+      base_length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "di (m)"}
+      slab_thickness: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "3D slab thickness (m)"}
+      runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, description: "length of base ahead of the gate in units of di; default from the Lube law"}
+      base_friction: {type: number, minimum: 0, maximum: 10, description: "mu of the base; default tan(phi_c/2)"}
+      wall_friction: {type: number, minimum: 0, maximum: 10, description: "mu of back wall and gate; default tan(phi_c/2)"}
+      gate: {$ref: "#/$defs/gate"}
+
+  channel:
+    type: object
+    additionalProperties: false
+    description: "rectangular channel of Bui et al. (2008): the right wall moves away"
+    properties:
+      length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.2}
+      height: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1}
+      wall_speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "m/s"}
+      runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, default: 2.5, description: "base length ahead of the moving wall in units of length"}
+      wall_friction: {type: number, minimum: 0, maximum: 10}
+      base_friction: {type: number, minimum: 0, maximum: 10}
+
+  gate:
+    type: object
+    additionalProperties: false
+    properties:
+      mode: {enum: [remove, lift, slide], default: remove}
+      speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "lift/slide speed (m/s)"}
+
+  numerics:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      kernel: {enum: [wendland_c2, cubic_spline], default: wendland_c2}
+      h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.3, description: "smoothing length ratio"}
+      cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
+      force_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25}
+      max_dt: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "upper bound of dt (s)"}
+      viscosity_alpha: {type: number, minimum: 0, maximum: 10, default: 0.1}
+      viscosity_beta: {type: number, minimum: 0, maximum: 10, default: 0.0}
+      artificial_stress: {type: boolean, default: false}
+      artificial_stress_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.3}
+      artificial_stress_exponent: {type: number, minimum: 1, maximum: 10, default: 4.0}
+      gradient_correction: {type: boolean, default: false, description: "Bonet & Lok (1999) corrected velocity gradient"}
+      damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
+      sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 10}
+      threads: {type: integer, minimum: 0, maximum: 1024, default: 0, description: "OpenMP threads, 0 = environment default"}
+
+  run:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e4, default: 1.0, description: "end time (s, after release)"}
+      output_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 0.01, description: "time-series interval (s)"}
+      max_steps: {type: integer, minimum: 1, maximum: 1000000000000, default: 1000000000}
+      geostatic:
+        type: object
+        additionalProperties: false
+        description: "damped gravity stage before the release; off when absent"
+        properties:
+          damping_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.5, description: "c_d in units of the lowest column mode, 2 pi c / (4 H) ... see scenes.py"}
+          kinetic_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: "stop when KE < tolerance * m g H"}
+          max_time: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 2.0, description: "s"}
+      rest:
+        type: object
+        additionalProperties: false
+        description: "stop at rest: KE below fraction * released potential energy for hold_time"
+        properties:
+          fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
+          hold_time: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.1, description: "s"}
+      checkpoint_interval: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "s of simulated time between checkpoints"}
+      energy_growth_limit: {type: number, exclusiveMinimum: 0, default: 0.05, description: "guard: KE may exceed the released PE by at most this fraction"}
+
+  output:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      snapshots: {type: array, items: {type: number, minimum: 0}, default: [], description: "snapshot times (s, after release)"}
+      final_snapshot: {type: boolean, default: true}

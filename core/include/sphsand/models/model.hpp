@@ -1,0 +1,81 @@
+// The constitutive-model interface of the engine.
+//
+// A model sees one material point at a time through a narrow, const (hence thread-safe) update:
+//   update(stress, strain_increment, state)
+// where `stress` arrives already rotated by the integrator (Jaumann, objectivity is the
+// integrator's job) and leaves updated; `strain_increment` is sym(L) dt (tensor components);
+// `state` is the model's per-particle state (kMaxState doubles stored by the engine in
+// structure-of-arrays storage; the model names its entries with state_names()).
+// Everything is in the engine's convention (types.hpp: Cauchy, tension positive); a model
+// formulated in soil-mechanics terms converts inside its own update.
+//
+// A model class derives from ModelBase<Model> and writes non-virtual `update_point` and
+// `wave_speed_point`; ModelBase provides the batch loops so that the per-particle call is
+// inlined (no virtual dispatch inside the loop) and the loop runs through for_each_particle.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sphsand/parallel.hpp"
+#include "sphsand/types.hpp"
+
+namespace sphsand {
+
+class ConstitutiveModel {
+ public:
+  virtual ~ConstitutiveModel() = default;
+  virtual std::string name() const = 0;
+  /// Names of the used state entries, in storage order (at most kMaxState).
+  virtual std::vector<std::string> state_names() const = 0;
+  /// Initial state for a particle that starts at `stress` (e.g. geostatic) at density `density`.
+  virtual State initial_state(const Voigt6& stress, Real density) const = 0;
+  /// One strain-driven increment at a single material point.
+  virtual void update(Voigt6& stress, const Voigt6& strain_increment, State& state) const = 0;
+  /// Current P-wave speed sqrt((K + 4G/3)/rho) for the time-step criterion.
+  virtual Real wave_speed(const Voigt6& stress, const State& state, Real density) const = 0;
+
+  /// Batch forms over rows [0, n) of row-major blocks (stride 6 for stress/strain,
+  /// kMaxState for state).
+  virtual void update_all(std::ptrdiff_t n, Real* stress, const Real* strain_increment,
+                          Real* state) const = 0;
+  virtual void wave_speed_all(std::ptrdiff_t n, const Real* stress, const Real* state,
+                              const Real* density, Real* speed) const = 0;
+};
+
+template <class Model>
+class ModelBase : public ConstitutiveModel {
+ public:
+  void update(Voigt6& stress, const Voigt6& strain_increment, State& state) const override {
+    self().update_point(stress, strain_increment, state);
+  }
+  Real wave_speed(const Voigt6& stress, const State& state, Real density) const override {
+    return self().wave_speed_point(stress, state, density);
+  }
+  void update_all(std::ptrdiff_t n, Real* stress, const Real* strain_increment,
+                  Real* state) const override {
+    for_each_particle(0, n, [&](std::ptrdiff_t i) {
+      Eigen::Map<Voigt6> sigma(stress + 6 * i);
+      Voigt6 s = sigma;
+      State st;
+      for (int k = 0; k < kMaxState; ++k) st[k] = state[kMaxState * i + k];
+      self().update_point(s, Eigen::Map<const Voigt6>(strain_increment + 6 * i), st);
+      sigma = s;
+      for (int k = 0; k < kMaxState; ++k) state[kMaxState * i + k] = st[k];
+    });
+  }
+  void wave_speed_all(std::ptrdiff_t n, const Real* stress, const Real* state,
+                      const Real* density, Real* speed) const override {
+    for_each_particle(0, n, [&](std::ptrdiff_t i) {
+      State st;
+      for (int k = 0; k < kMaxState; ++k) st[k] = state[kMaxState * i + k];
+      speed[i] = self().wave_speed_point(Eigen::Map<const Voigt6>(stress + 6 * i), st, density[i]);
+    });
+  }
+
+ private:
+  const Model& self() const { return static_cast<const Model&>(*this); }
+};
+
+}  // namespace sphsand

@@ -1,0 +1,90 @@
+// SIMSAND critical-state sand model (Jin, Yin, Shen & Hicher 2016; as used by Yin, Jin, Kotronis
+// & Wu 2018, Int. J. Geomech. 18(11), Table 1; parameters of Toyoura sand in their Table 2).
+// Soil-mechanics convention inside (sigma' = -sigma, compression positive); the conversion is
+// done in update_point and nowhere else.
+//   elasticity   K = K0 p_at (2.97 - e)^2 / (1 + e) (p'/p_at)^n,  G = 3K(1 - 2nu) / (2(1 + nu))
+//   CSL          e_c = e_ref - lambda (p'/p_at)^xi
+//   interlocking tan(phi_p) = (e_c/e)^n_p tan(phi_mu),  tan(phi_pt) = (e_c/e)^(-n_d) tan(phi_mu)
+//   3D strength  M = 6 sin(phi)/(3 - sin(phi)) g(S3, c), c = (3 - sin phi)/(3 + sin phi),
+//                g = [2c^4 / (1 + c^4 - (1 - c^4) S3)]^(1/4)   (Sheng, Sloan & Yu 2000)
+//   yield        f = q - H p',  H = M_p eps_d^p / (k_p + eps_d^p)   (Table 1's q/p' - H times p')
+//   flow         dg/dp' = A_d (M_pt - q/p'),  dg/dq = 1
+//   void ratio   de = -(1 + e) d eps_v
+// Stress integration: cutting plane (Ortiz & Simo 1986) with automatic sub-stepping; see
+// simsand.cpp. Low-pressure safeguards (physics.md 1.4): stiffness from max(p', p_min), tension
+// cut-off to the apex p' = p_t, the yield test in the multiplied form (no division by p'), the
+// void ratio kept in [void_ratio_lower, void_ratio_upper].
+// State: [void_ratio, deviatoric_plastic_strain].
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sphsand/models/model.hpp"
+
+namespace sphsand {
+
+struct SimsandParams {
+  Real bulk_modulus_ref = 130;       ///< K0, dimensionless
+  Real poisson_ratio = 0.2;          ///< nu
+  Real elastic_exponent = 0.5;       ///< n
+  Real friction_angle_cs = 31.5;     ///< phi_mu, degrees
+  Real void_ratio_ref = 0.977;       ///< e_ref
+  Real csl_lambda = 0.0596;          ///< lambda
+  Real csl_xi = 0.365;               ///< xi
+  Real dilatancy_constant = 0.7;     ///< A_d
+  Real hardening_constant = 0.0044;  ///< k_p
+  Real interlocking_peak = 2.4;      ///< n_p
+  Real interlocking_pt = 2.9;        ///< n_d
+  Real atmospheric_pressure = 101.3e3;  ///< p_at, Pa (Yin et al. 2018, Table 1 note)
+  Real initial_void_ratio = 0.95;    ///< e0
+  Real min_pressure = 100.0;         ///< p_min, Pa: stiffness floor
+  Real tension_cutoff = 0.0;         ///< p_t, Pa: apex of the tension cut-off
+  Real void_ratio_lower = 0.3;
+  Real void_ratio_upper = 1.6;
+  Real yield_tolerance = 1e-9;       ///< on f / max(p', p_min)
+  Real max_substep_strain = 1e-4;    ///< largest strain-increment component per sub-step
+  int max_iterations = 50;
+};
+
+/// Quantities of the model at one state, in the soil-mechanics convention, for tests and driver.
+struct SimsandPoint {
+  Real p, q, s3, eta;        ///< p', q, Lode S3, q/p'
+  Real bulk, shear;          ///< K, G at max(p', p_min)
+  Real e_c, m_peak, m_pt;    ///< critical void ratio, Lode-scaled M_p and M_pt
+  Real hardening;            ///< H
+  Real f;                    ///< q - H p'
+};
+
+class Simsand final : public ModelBase<Simsand> {
+ public:
+  explicit Simsand(const SimsandParams& p);
+  std::string name() const override { return "simsand"; }
+  std::vector<std::string> state_names() const override {
+    return {"void_ratio", "deviatoric_plastic_strain"};
+  }
+  State initial_state(const Voigt6& stress, Real density) const override;
+  void update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const;
+  Real wave_speed_point(const Voigt6& stress, const State& state, Real density) const;
+
+  // Soil-mechanics convention (compression positive) below.
+  SimsandPoint evaluate(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
+  /// df/dsigma' of f = q - H p' at fixed (e, eps_d), including the Lode and e_c(p') terms.
+  Voigt6 yield_gradient(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
+  /// dg/dsigma' = A_d (M_pt - eta) I/3 + 3 s/(2q).
+  Voigt6 flow_direction(const Voigt6& sigma_eff, Real void_ratio) const;
+  /// -df/d eps_d / p' = dH/d eps_d = M_p k_p / (k_p + eps_d)^2.
+  Real hardening_modulus(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
+  const SimsandParams& params() const { return p_; }
+
+ private:
+  struct Strength { Real m, dm_dp, dm_ds3; };
+  Strength strength(Real tan_phi, Real dtan_dp, Real s3) const;
+  Real tan_peak(Real e, Real ec) const;
+  /// One sub-step; returns false when the cutting plane did not converge.
+  bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
+  SimsandParams p_;
+  Real tan_mu_ = 0;
+};
+
+}  // namespace sphsand

@@ -1,0 +1,83 @@
+// Particle storage: structure of arrays, one contiguous block per field.
+//
+// The first n_soil rows are material (soil) particles, the remaining rows are the dummy
+// particles of the walls (walls.hpp). Every field is an Eigen row-major block so that Python
+// sees it as a C-contiguous NumPy array without a copy. The material block is re-sorted by cell
+// every few steps (neighbours.hpp) for memory locality; `id` keeps each particle's original
+// index, so that outputs can always be given in the original order.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sphsand/types.hpp"
+
+namespace sphsand {
+
+template <int D>
+struct Particles {
+  std::ptrdiff_t n_soil = 0;  ///< material particles occupy rows [0, n_soil)
+  std::ptrdiff_t n_total = 0; ///< wall dummy particles occupy rows [n_soil, n_total)
+
+  RowBlock<D> position;       ///< m
+  RowBlock<D> velocity;       ///< m/s, the leapfrog half-step velocity v^{n+1/2}
+  RowBlock<D> acceleration;   ///< m/s^2, at the last force evaluation
+  Column mass;                ///< kg (per unit thickness in 2D: kg/m)
+  Column density;             ///< kg/m^3
+  RowBlock<6> stress;         ///< Pa, Cauchy, tension positive, Voigt order of types.hpp
+  RowBlock<6> strain_increment;  ///< tensor components of sym(L) dt of the last step
+  RowBlock<kMaxState> state;  ///< constitutive state, meaning given by the model's state_names()
+  Column wave_speed;          ///< m/s, current P-wave speed from the model (walls: copied)
+  IndexColumn id;             ///< original index of the particle
+  IndexColumn wall;           ///< -1 for soil, otherwise the index of the wall the dummy belongs to
+
+  void resize(std::ptrdiff_t soil, std::ptrdiff_t total) {
+    n_soil = soil;
+    n_total = total;
+    position.setZero(total, D);
+    velocity.setZero(total, D);
+    acceleration.setZero(total, D);
+    mass.setZero(total);
+    density.setZero(total);
+    stress.setZero(total, 6);
+    strain_increment.setZero(total, 6);
+    state.setZero(total, kMaxState);
+    wave_speed.setZero(total);
+    id.resize(total);
+    wall.resize(total);
+    for (std::ptrdiff_t i = 0; i < total; ++i) {
+      id[i] = static_cast<std::int32_t>(i);
+      wall[i] = -1;
+    }
+  }
+
+  Vec<D> x(std::ptrdiff_t i) const { return position.row(i).transpose(); }
+  Vec<D> v(std::ptrdiff_t i) const { return velocity.row(i).transpose(); }
+  Voigt6 sigma(std::ptrdiff_t i) const { return stress.row(i).transpose(); }
+
+  /// Reorders rows [begin, begin + order.size()) so that new row begin + k holds old row
+  /// begin + order[k]. Applied to every field, so no field can be forgotten.
+  void permute(std::ptrdiff_t begin, const std::vector<std::int32_t>& order) {
+    permute_rows(position, begin, order);
+    permute_rows(velocity, begin, order);
+    permute_rows(acceleration, begin, order);
+    permute_rows(mass, begin, order);
+    permute_rows(density, begin, order);
+    permute_rows(stress, begin, order);
+    permute_rows(strain_increment, begin, order);
+    permute_rows(state, begin, order);
+    permute_rows(wave_speed, begin, order);
+    permute_rows(id, begin, order);
+    permute_rows(wall, begin, order);
+  }
+
+ private:
+  template <class M>
+  static void permute_rows(M& m, std::ptrdiff_t begin, const std::vector<std::int32_t>& order) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+    M copy = m.middleRows(begin, n);
+    for (std::ptrdiff_t k = 0; k < n; ++k) m.row(begin + k) = copy.row(order[k]);
+  }
+};
+
+}  // namespace sphsand

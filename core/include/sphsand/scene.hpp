@@ -1,0 +1,47 @@
+// Typed scene description handed to the engine by the Python boundary, which has already
+// validated every value against the schema (bindings/sphsand/schemas/scene.schema.yaml).
+// The engine re-checks only what it needs to stay safe and throws std::invalid_argument.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "sphsand/kernels.hpp"
+#include "sphsand/models/registry.hpp"
+#include "sphsand/types.hpp"
+#include "sphsand/walls.hpp"
+
+namespace sphsand {
+
+struct Numerics {
+  KernelKind kernel = KernelKind::wendland_c2;
+  Real h_over_dx = 1.3;           ///< smoothing length ratio h/dx
+  Real cfl = 0.2;                 ///< dt = cfl h / max(c_i + |v_i|)
+  Real force_factor = 0.25;       ///< dt <= force_factor sqrt(h / max|a_i|)
+  Real max_dt = std::numeric_limits<Real>::infinity();
+  Real viscosity_alpha = 0.1;     ///< Monaghan artificial viscosity, linear term
+  Real viscosity_beta = 0.0;      ///< quadratic term
+  bool artificial_stress = false; ///< Gray, Monaghan & Swift (2001)
+  Real artificial_stress_epsilon = 0.3;
+  Real artificial_stress_exponent = 4.0;
+  bool gradient_correction = false;  ///< Bonet & Lok (1999) corrected velocity gradient
+  Real damping = 0.0;             ///< viscous damping coefficient c_d (1/s): a -= c_d v
+  int sort_interval = 10;         ///< re-sort material particles by cell every n steps
+};
+
+template <int D>
+struct SceneSpec {
+  Real spacing = 0;                   ///< initial particle spacing dx, m
+  Real density = 0;                   ///< initial material density, kg/m^3
+  Vec<D> gravity = Vec<D>::Zero();    ///< m/s^2
+  Vec<D> domain_lower = Vec<D>::Zero();  ///< a particle leaving this box stops the run
+  Vec<D> domain_upper = Vec<D>::Zero();
+  Numerics numerics;
+  ModelParams model;
+  RowBlock<D> positions;              ///< material particle positions (N, D)
+  RowBlock<D> velocities;             ///< optional (N, D) initial velocities (empty: zero)
+  RowBlock<6> stresses;               ///< optional (N, 6) initial stresses (empty: zero)
+  std::vector<WallSpec<D>> walls;
+};
+
+}  // namespace sphsand

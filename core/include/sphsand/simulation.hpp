@@ -1,0 +1,111 @@
+// The explicit SPH solid-mechanics integrator of Bui, Fukagawa, Sako & Ohno (2008) with the
+// central-difference (leapfrog) update of Yin et al. (2018), Eq. 5:
+//   v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n,   x^{n+1} = x^n + dt_n v^{n+1/2}.
+// One step (Simulation::step) reads like the algorithm:
+//   neighbours and pair data at x^n -> wall dummies filled -> forces a^n from sigma^n -> kick ->
+//   dummies refilled with v^{n+1/2} -> velocity gradient -> continuity -> Jaumann rotation and
+//   constitutive update (sigma^{n+1}) -> drift (x^{n+1}) -> guards -> next dt.
+// Momentum: Dv_i/Dt = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I
+//                     + f_ij^n (R_i + R_j)) . grad_i W_ij + g   (Bui et al. 2008, Eq. 37).
+// Velocity gradient: L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij, optionally times
+// M_i^{-T} with M_i = sum_j (m_j/rho_j) grad_i W_ij (x) (x_j - x_i) (Bonet & Lok 1999).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sphsand/models/model.hpp"
+#include "sphsand/neighbours.hpp"
+#include "sphsand/particles.hpp"
+#include "sphsand/scene.hpp"
+
+namespace sphsand {
+
+/// Thrown by the per-step guards: names the step, time, particle and quantity.
+class GuardError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Time integrals of the power of each force group on the material (J, per metre in 2D).
+struct EnergyLedger {
+  Real internal = 0;   ///< integral of sum V sigma:D dt (stress power: stored + plastic)
+  Real viscous = 0;    ///< dissipated by artificial viscosity
+  Real friction = 0;   ///< dissipated by wall friction
+  Real damping = 0;    ///< removed by viscous damping
+  Real wall = 0;       ///< work done on the material by wall pressure forces
+};
+
+template <int D>
+class Simulation {
+ public:
+  explicit Simulation(SceneSpec<D> spec);
+
+  void step();
+  /// Steps until time() reaches t_target exactly (the last step is shortened) or max_steps.
+  /// `progress(steps, time)` is called every `every` steps from the calling thread; a
+  /// non-empty callback may throw to abort.
+  long advance(Real t_target, long max_steps, const std::function<void(long, Real)>& progress,
+               long every);
+
+  Real time() const { return time_; }
+  Real dt() const { return dt_; }
+  long steps() const { return steps_; }
+  Real smoothing_length() const { return h_; }
+  const SceneSpec<D>& spec() const { return spec_; }
+  const ConstitutiveModel& model() const { return *model_; }
+  Particles<D>& particles() { return p_; }
+  const Particles<D>& particles() const { return p_; }
+  const PairList<D>& pairs() const { return pairs_; }
+  const EnergyLedger& ledger() const { return ledger_; }
+
+  Real kinetic_energy() const;
+  Real potential_energy() const;  ///< -sum m g.x over the material
+  /// Velocity gradient L (row-major D x D per particle) of the material from the current
+  /// velocities and positions (rebuilds neighbours; for tests and probes).
+  RowBlock<D * D> velocity_gradient();
+  /// Sets all material velocities to zero and restarts the leapfrog (after a geostatic stage).
+  void zero_velocities();
+  void set_damping(Real c) { spec_.numerics.damping = c; }
+  void set_time(Real t) { time_ = t; }
+
+  // Restart support: everything that evolves, beyond the particle arrays.
+  struct Clock { Real time, dt, dt_previous; long steps; };
+  Clock clock() const { return {time_, dt_, dt_previous_, steps_}; }
+  void set_clock(const Clock& c);
+  void set_ledger(const EnergyLedger& l) { ledger_ = l; }
+
+ private:
+  void update_walls_activity();
+  void build_neighbours();
+  void fill_walls(bool velocity_only);
+  void compute_forces();
+  template <bool ArtificialStress>
+  void force_loop();
+  void compute_artificial_stress();
+  void compute_velocity_gradient(RowBlock<D * D>& L);
+  void update_density_and_stress(const RowBlock<D * D>& L);
+  void drift();
+  void check_guards() const;
+  Real stable_dt() const;
+
+  SceneSpec<D> spec_;
+  std::shared_ptr<const ConstitutiveModel> model_;
+  Particles<D> p_;
+  CellGrid<D> grid_;
+  PairList<D> pairs_;
+  std::vector<char> active_;
+  std::vector<Vec<D>> wall_velocity_;  ///< per wall at the current time
+  RowBlock<6> artificial_;             ///< R_i, Voigt (only when enabled)
+  RowBlock<D * D> grad_v_;
+  Column power_viscous_, power_friction_, power_damping_, power_wall_;
+  Real h_ = 0, w_dx_ = 0;
+  Real time_ = 0, dt_ = 0, dt_previous_ = 0;
+  long steps_ = 0;
+  EnergyLedger ledger_;
+};
+
+}  // namespace sphsand

@@ -1,0 +1,67 @@
+// Rigid planar walls as layers of dummy particles (Adami, Hu & Adams 2012, JCP 231:7057, with
+// the stress-tensor form used for soils by Hu et al. 2021, CMAME 385:114022).
+//
+// A wall is a plane through `point` with unit `normal` pointing into the material, bounded along
+// its tangent(s) by [lower, upper], represented by `layers` rows of dummy particles at spacing dx
+// behind the plane. Every step each dummy w is filled from the material particles f around it
+// (Shepard weights W_wf / sum W):
+//   stress    sigma_w = sum_f [sigma_f - rho_f ((g - a_wall) . (x_w - x_f)) I] W_wf / sum W_wf
+//             (the hydrostatic correction keeps the normal traction right at the wall),
+//   density   rho_w = sum_f rho_f W_wf / sum W_wf,
+//   velocity  v~ = sum_f v_f W_wf / sum W_wf, then
+//             no_slip:              v_w = 2 v_wall - v~
+//             free_slip / coulomb:  normal part 2 v_wall.n - v~.n, tangential part v~.t.
+// Forces: the material particle i receives the usual pair forces from the dummies. For
+// free_slip the tangential part of the summed force of one wall is removed; for coulomb it is
+// replaced by Coulomb friction opposing the tangential slip velocity, of magnitude
+// min(mu |F_n|, m |v_t| / dt) (sticking when the slip would reverse within the step).
+// A wall can move with a prescribed velocity in [motion_start, motion_end) and be removed at
+// removal_time (its dummies are then inactive): that is the gate.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sphsand/types.hpp"
+
+namespace sphsand {
+
+enum class WallCondition { no_slip = 0, free_slip = 1, coulomb = 2 };
+
+constexpr int kMaxWalls = 8;
+
+template <int D>
+struct WallSpec {
+  std::string name;
+  Vec<D> point = Vec<D>::Zero();
+  Vec<D> normal = Vec<D>::Zero();
+  Eigen::Matrix<Real, D - 1, 1> lower = Eigen::Matrix<Real, D - 1, 1>::Zero();
+  Eigen::Matrix<Real, D - 1, 1> upper = Eigen::Matrix<Real, D - 1, 1>::Zero();
+  WallCondition condition = WallCondition::no_slip;
+  Real friction = 0.0;
+  Vec<D> velocity = Vec<D>::Zero();
+  Real motion_start = 0.0;
+  Real motion_end = std::numeric_limits<Real>::infinity();
+  Real removal_time = std::numeric_limits<Real>::infinity();
+  int layers = 3;
+
+  /// Prescribed velocity at time t (zero outside the motion window).
+  Vec<D> velocity_at(Real t) const {
+    return (t >= motion_start && t < motion_end) ? velocity : Vec<D>::Zero();
+  }
+  bool active_at(Real t) const { return t < removal_time; }
+};
+
+/// Orthonormal tangents of a unit normal (D - 1 of them), in a fixed, documented choice:
+/// 2D t = (-n_y, n_x); 3D t1 = normalise(n x e_k) with e_k the axis least aligned with n,
+/// t2 = n x t1.
+template <int D>
+Eigen::Matrix<Real, D, D - 1> wall_tangents(const Vec<D>& n);
+
+/// Dummy particle positions of one wall: layer k at depth (k + 1/2) dx behind the plane,
+/// lattice points every dx along the tangents within [lower, upper].
+template <int D>
+RowBlock<D> wall_dummy_positions(const WallSpec<D>& wall, Real dx);
+
+}  // namespace sphsand

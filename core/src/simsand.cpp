@@ -1,0 +1,206 @@
+// SIMSAND: strength functions, analytic derivatives and the cutting-plane stress integration.
+// Equations: simsand.hpp header comment; algorithm: physics.md 1.3 (Ortiz & Simo 1986).
+#include "sphsand/models/simsand.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sphsand/tensor.hpp"
+
+namespace sphsand {
+
+namespace {
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+}  // namespace
+
+Simsand::Simsand(const SimsandParams& p) : p_(p) {
+  require(p.bulk_modulus_ref > 0, "bulk_modulus_ref must be > 0");
+  require(p.poisson_ratio > -1 && p.poisson_ratio < 0.5, "poisson_ratio must be in (-1, 0.5)");
+  require(p.elastic_exponent >= 0 && p.elastic_exponent < 1, "elastic_exponent must be in [0, 1)");
+  require(p.friction_angle_cs > 0 && p.friction_angle_cs < 60, "friction_angle_cs must be in (0, 60)");
+  require(p.void_ratio_ref > 0 && p.void_ratio_ref < 2.97, "void_ratio_ref must be in (0, 2.97)");
+  require(p.csl_lambda >= 0 && p.csl_xi > 0, "csl_lambda >= 0 and csl_xi > 0 required");
+  require(p.dilatancy_constant > 0 && p.hardening_constant > 0,
+          "dilatancy_constant and hardening_constant must be > 0");
+  require(p.interlocking_peak >= 0 && p.interlocking_pt >= 0, "interlocking exponents must be >= 0");
+  require(p.atmospheric_pressure > 0 && p.min_pressure > 0, "pressures must be > 0");
+  require(p.void_ratio_lower > 0 && p.void_ratio_lower < p.void_ratio_upper &&
+              p.void_ratio_upper < 2.97,
+          "void ratio bounds must satisfy 0 < lower < upper < 2.97");
+  require(p.initial_void_ratio >= p.void_ratio_lower && p.initial_void_ratio <= p.void_ratio_upper,
+          "initial_void_ratio outside the void ratio bounds");
+  require(p.tension_cutoff >= 0, "tension_cutoff must be >= 0");
+  require(p.yield_tolerance > 0 && p.max_substep_strain > 0 && p.max_iterations > 0,
+          "tolerances must be > 0");
+  tan_mu_ = std::tan(p.friction_angle_cs * kPi / 180.0);
+}
+
+Simsand::Strength Simsand::strength(Real tan_phi, Real dtan_dp, Real s3) const {
+  const Real T = tan_phi;
+  const Real s = T / std::sqrt(1.0 + T * T);
+  const Real ds_dT = std::pow(1.0 + T * T, -1.5);
+  const Real m0 = 6.0 * s / (3.0 - s);
+  const Real dm0_ds = 18.0 / ((3.0 - s) * (3.0 - s));
+  const Real c = (3.0 - s) / (3.0 + s);
+  const Real dc_ds = -6.0 / ((3.0 + s) * (3.0 + s));
+  const Real c4 = c * c * c * c;
+  const Real B = 1.0 - s3 + c4 * (1.0 + s3);
+  const Real g = std::pow(2.0 * c4 / B, 0.25);
+  const Real dg_dc = g * (1.0 / c - c * c * c * (1.0 + s3) / B);
+  const Real dg_ds3 = g * (1.0 - c4) / (4.0 * B);
+  const Real dm_ds = dm0_ds * g + m0 * dg_dc * dc_ds;
+  return {m0 * g, dm_ds * ds_dT * dtan_dp, m0 * dg_ds3};
+}
+
+SimsandPoint Simsand::evaluate(const Voigt6& sig, Real e, Real eps_d) const {
+  SimsandPoint r{};
+  r.p = mean(sig);
+  r.q = von_mises(sig);
+  r.s3 = lode_s3(sig);
+  const Real pe = std::max(r.p, p_.min_pressure);
+  r.eta = r.q / pe;
+  const Real pr = pe / p_.atmospheric_pressure;
+  r.bulk = p_.bulk_modulus_ref * p_.atmospheric_pressure * (2.97 - e) * (2.97 - e) / (1.0 + e) *
+           std::pow(pr, p_.elastic_exponent);
+  r.shear = 3.0 * r.bulk * (1.0 - 2.0 * p_.poisson_ratio) / (2.0 * (1.0 + p_.poisson_ratio));
+  r.e_c = p_.void_ratio_ref - p_.csl_lambda * std::pow(pr, p_.csl_xi);
+  const Real ratio = r.e_c / e;
+  r.m_peak = strength(std::pow(ratio, p_.interlocking_peak) * tan_mu_, 0.0, r.s3).m;
+  r.m_pt = strength(std::pow(ratio, -p_.interlocking_pt) * tan_mu_, 0.0, r.s3).m;
+  r.hardening = r.m_peak * eps_d / (p_.hardening_constant + eps_d);
+  r.f = r.q - r.hardening * r.p;
+  return r;
+}
+
+Voigt6 Simsand::yield_gradient(const Voigt6& sig, Real e, Real eps_d) const {
+  const Real p = mean(sig);
+  const Voigt6 s = deviator(sig);
+  const Real q = von_mises(sig);
+  const Real s3 = lode_s3(sig);
+  const Real pe = std::max(p, p_.min_pressure);
+  const Real pr = pe / p_.atmospheric_pressure;
+  const Real ec = p_.void_ratio_ref - p_.csl_lambda * std::pow(pr, p_.csl_xi);
+  const Real dec_dp = (p > p_.min_pressure)
+                          ? -p_.csl_lambda * p_.csl_xi * std::pow(pr, p_.csl_xi - 1.0) /
+                                p_.atmospheric_pressure
+                          : 0.0;
+  const Real tan_p = std::pow(ec / e, p_.interlocking_peak) * tan_mu_;
+  const Real dtan_dp = p_.interlocking_peak * tan_p / ec * dec_dp;
+  const Strength mp = strength(tan_p, dtan_dp, s3);
+  const Real chi = eps_d / (p_.hardening_constant + eps_d);
+  const Voigt6 I = identity_voigt();
+  Voigt6 n = -chi * mp.m * I / 3.0 - p * chi * mp.dm_dp * I / 3.0;
+  if (q > 1e-12 * pe) {
+    n += 1.5 * s / q;
+    const Real J2 = q * q / 3.0;
+    const Mat3 sm = to_matrix(s);
+    const Voigt6 t = deviator(to_voigt(sm * sm));
+    const Real J3 = sm.determinant();
+    const Voigt6 ds3 =
+        1.5 * std::sqrt(3.0) * (t * std::pow(J2, -1.5) - 1.5 * J3 * std::pow(J2, -2.5) * s);
+    if (std::abs(s3) < 1.0) n -= p * chi * mp.dm_ds3 * ds3;
+  }
+  return n;
+}
+
+Voigt6 Simsand::flow_direction(const Voigt6& sig, Real e) const {
+  const SimsandPoint r = evaluate(sig, e, 0.0);
+  Voigt6 m = p_.dilatancy_constant * (r.m_pt - r.eta) * identity_voigt() / 3.0;
+  if (r.q > 1e-12 * std::max(r.p, p_.min_pressure)) m += 1.5 * deviator(sig) / r.q;
+  return m;
+}
+
+Real Simsand::hardening_modulus(const Voigt6& sig, Real e, Real eps_d) const {
+  const SimsandPoint r = evaluate(sig, e, eps_d);
+  const Real k = p_.hardening_constant + eps_d;
+  return r.m_peak * p_.hardening_constant / (k * k);
+}
+
+bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
+  const SimsandPoint start = evaluate(sig, e, eps_d);
+  const Real K = start.bulk, G = start.shear;
+  const Voigt6 I = identity_voigt();
+  const Real dv = trace(deps);
+  Real e_new = e - (1.0 + e) * dv;
+  e_new = std::min(std::max(e_new, p_.void_ratio_lower), p_.void_ratio_upper);
+  Voigt6 trial = sig + 2.0 * G * deviator(deps) + K * dv * I;
+  auto to_apex = [&](const Voigt6& from) {
+    const Voigt6 dep = deviator(from) / (2.0 * G);
+    eps_d += std::sqrt(2.0 / 3.0 * contract(dep, dep));
+    sig = p_.tension_cutoff * I;
+    e = e_new;
+  };
+  if (mean(trial) <= p_.tension_cutoff) {
+    to_apex(trial);
+    return true;
+  }
+  sig = trial;
+  for (int it = 0; it < p_.max_iterations; ++it) {
+    const SimsandPoint r = evaluate(sig, e_new, eps_d);
+    if (r.f <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) {
+      e = e_new;
+      return true;
+    }
+    const Voigt6 n = yield_gradient(sig, e_new, eps_d);
+    const Voigt6 m = flow_direction(sig, e_new);
+    const Voigt6 Dm = 2.0 * G * deviator(m) + K * trace(m) * I;
+    const Real denom = contract(n, Dm) + r.p * hardening_modulus(sig, e_new, eps_d);
+    if (!(denom > 0.0)) return false;
+    const Real dl = r.f / denom;
+    sig -= dl * Dm;
+    eps_d += dl;
+    if (mean(sig) <= p_.tension_cutoff) {
+      to_apex(sig);
+      return true;
+    }
+  }
+  return false;
+}
+
+void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const {
+  const Voigt6 sig0 = -stress;            // sigma' = -sigma: compression positive from here on
+  const Voigt6 deps = -strain_increment;  // compression positive strain increment
+  const Real largest = deps.cwiseAbs().maxCoeff();
+  int n_sub = std::max(1, static_cast<int>(std::ceil(largest / p_.max_substep_strain)));
+  for (int level = 0; level < 4; ++level, n_sub *= 4) {
+    Voigt6 sig = sig0;
+    Real e = state[0], eps_d = state[1];
+    bool ok = true;
+    for (int k = 0; k < n_sub && ok; ++k) ok = substep(sig, deps / n_sub, e, eps_d);
+    if (ok || level == 3) {
+      if (!ok) {  // last resort: project radially onto the yield surface at fixed p'
+        const SimsandPoint r = evaluate(sig, e, eps_d);
+        const Real target = std::max(r.hardening * r.p, 0.0);
+        if (r.q > target && r.q > 0) {
+          const Voigt6 s = deviator(sig) * (target / r.q);
+          sig = s + r.p * identity_voigt();
+        }
+      }
+      stress = -sig;
+      state[0] = e;
+      state[1] = eps_d;
+      return;
+    }
+  }
+}
+
+State Simsand::initial_state(const Voigt6& stress, Real) const {
+  State st{};
+  st[0] = p_.initial_void_ratio;
+  const SimsandPoint r = evaluate(-stress, p_.initial_void_ratio, 0.0);
+  if (r.q <= 0) return st;
+  const Real eta = r.q / std::max(r.p, p_.min_pressure);
+  st[1] = (eta < 0.999 * r.m_peak) ? p_.hardening_constant * eta / (r.m_peak - eta)
+                                    : 1000.0 * p_.hardening_constant;
+  return st;
+}
+
+Real Simsand::wave_speed_point(const Voigt6& stress, const State& state, Real density) const {
+  const SimsandPoint r = evaluate(-stress, state[0], state[1]);
+  return std::sqrt((r.bulk + 4.0 * r.shear / 3.0) / density);
+}
+
+}  // namespace sphsand

@@ -1,0 +1,435 @@
+// Simulation<D>: construction, the step, and the advance loop (see simulation.hpp).
+#include "sphsand/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "sphsand/parallel.hpp"
+#include "sphsand/tensor.hpp"
+
+namespace sphsand {
+
+template <int D>
+Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
+  const auto& s = spec_;
+  if (!(s.spacing > 0)) throw std::invalid_argument("spacing must be > 0");
+  if (!(s.density > 0)) throw std::invalid_argument("density must be > 0");
+  if (s.positions.rows() == 0) throw std::invalid_argument("the scene has no material particles");
+  if (s.walls.size() > static_cast<std::size_t>(kMaxWalls))
+    throw std::invalid_argument("at most 8 walls are supported");
+  model_ = make_model(s.model);
+  h_ = s.numerics.h_over_dx * s.spacing;
+  const std::ptrdiff_t n_soil = s.positions.rows();
+  std::vector<RowBlock<D>> dummies;
+  std::ptrdiff_t n_total = n_soil;
+  for (const auto& w : s.walls) {
+    dummies.push_back(wall_dummy_positions<D>(w, s.spacing));
+    n_total += dummies.back().rows();
+  }
+  p_.resize(n_soil, n_total);
+  const Real volume = std::pow(s.spacing, D);
+  p_.position.topRows(n_soil) = s.positions;
+  if (s.velocities.rows() == n_soil) p_.velocity.topRows(n_soil) = s.velocities;
+  if (s.stresses.rows() == n_soil) p_.stress.topRows(n_soil) = s.stresses;
+  p_.mass.setConstant(s.density * volume);
+  p_.density.setConstant(s.density);
+  for (std::ptrdiff_t i = 0; i < n_soil; ++i) {
+    const State st = model_->initial_state(p_.sigma(i), s.density);
+    for (int k = 0; k < kMaxState; ++k) p_.state(i, k) = st[k];
+  }
+  std::ptrdiff_t row = n_soil;
+  for (std::size_t w = 0; w < dummies.size(); ++w)
+    for (std::ptrdiff_t k = 0; k < dummies[w].rows(); ++k, ++row) {
+      p_.position.row(row) = dummies[w].row(k);
+      p_.wall[row] = static_cast<std::int32_t>(w);
+    }
+  for (std::ptrdiff_t i = 0; i < n_soil; ++i)
+    for (int d = 0; d < D; ++d)
+      if (!(p_.position(i, d) >= s.domain_lower[d] && p_.position(i, d) <= s.domain_upper[d]))
+        throw std::invalid_argument("material particle outside the domain");
+  active_.assign(n_total, 1);
+  wall_velocity_.assign(s.walls.size(), Vec<D>::Zero());
+  power_viscous_.setZero(n_soil);
+  power_friction_.setZero(n_soil);
+  power_damping_.setZero(n_soil);
+  power_wall_.setZero(n_soil);
+  with_kernel<D>(s.numerics.kernel, h_, [&](const auto& k) { w_dx_ = k.value(s.spacing); });
+  update_walls_activity();
+  // the wall block is sorted by cell once (it moves rigidly); the material every sort_interval
+  grid_.build(p_.position, active_, 2.0 * h_);
+  if (n_total > n_soil) p_.permute(n_soil, grid_.sorted_order(n_soil, n_total));
+  model_->wave_speed_all(n_soil, p_.stress.data(), p_.state.data(), p_.density.data(),
+                         p_.wave_speed.data());
+  dt_ = stable_dt();
+}
+
+template <int D>
+void Simulation<D>::set_clock(const Clock& c) {
+  time_ = c.time;
+  dt_ = c.dt;
+  dt_previous_ = c.dt_previous;
+  steps_ = c.steps;
+  update_walls_activity();
+}
+
+template <int D>
+void Simulation<D>::update_walls_activity() {
+  for (std::size_t w = 0; w < spec_.walls.size(); ++w)
+    wall_velocity_[w] = spec_.walls[w].velocity_at(time_);
+  for (std::ptrdiff_t i = p_.n_soil; i < p_.n_total; ++i)
+    active_[i] = spec_.walls[p_.wall[i]].active_at(time_) ? 1 : 0;
+}
+
+template <int D>
+void Simulation<D>::build_neighbours() {
+  grid_.build(p_.position, active_, 2.0 * h_);
+  if (spec_.numerics.sort_interval > 0 && steps_ % spec_.numerics.sort_interval == 0) {
+    p_.permute(0, grid_.sorted_order(0, p_.n_soil));
+    grid_.build(p_.position, active_, 2.0 * h_);
+  }
+  with_kernel<D>(spec_.numerics.kernel, h_, [&](const auto& kernel) {
+    grid_.find_pairs(p_.position, active_, p_.n_soil, kernel, pairs_);
+  });
+}
+
+template <int D>
+void Simulation<D>::fill_walls(bool velocity_only) {
+  const Vec<D> g = spec_.gravity;
+  const Real rho0 = spec_.density;
+  for_each_particle(p_.n_soil, p_.n_total, [&](std::ptrdiff_t w) {
+    if (!active_[w]) return;
+    const WallSpec<D>& wall = spec_.walls[p_.wall[w]];
+    const Vec<D> vw = wall_velocity_[p_.wall[w]];
+    Real sum_w = 0, rho = 0, c = 0;
+    Vec<D> v = Vec<D>::Zero();
+    Voigt6 sigma = Voigt6::Zero();
+    for (std::int32_t k = pairs_.offset[w]; k < pairs_.offset[w + 1]; ++k) {
+      const std::int32_t f = pairs_.j[k];
+      const Real wk = pairs_.w[k];
+      sum_w += wk;
+      v += wk * p_.v(f);
+      if (!velocity_only) {
+        rho += wk * p_.density[f];
+        c += wk * p_.wave_speed[f];
+        // the wall does not accelerate here (prescribed constant velocity): a_wall = 0
+        const Real hydro = p_.density[f] * g.dot(pairs_.dx[k]);
+        sigma += wk * (p_.sigma(f) - hydro * identity_voigt());
+      }
+    }
+    if (sum_w <= 0) {
+      p_.velocity.row(w) = vw.transpose();
+      if (!velocity_only) {
+        p_.stress.row(w).setZero();
+        p_.density[w] = rho0;
+        p_.wave_speed[w] = 0;
+      }
+      return;
+    }
+    v /= sum_w;
+    Vec<D> vd;
+    if (wall.condition == WallCondition::no_slip) {
+      vd = 2.0 * vw - v;
+    } else {
+      const Vec<D>& n = wall.normal;
+      vd = v - 2.0 * (v - vw).dot(n) * n;
+    }
+    p_.velocity.row(w) = vd.transpose();
+    if (!velocity_only) {
+      p_.stress.row(w) = (sigma / sum_w).transpose();
+      p_.density[w] = rho / sum_w;
+      p_.wave_speed[w] = c / sum_w;
+    }
+  });
+}
+
+template <int D>
+void Simulation<D>::compute_artificial_stress() {
+  artificial_.setZero(p_.n_total, 6);
+  const Real eps = spec_.numerics.artificial_stress_epsilon;
+  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
+    if (!active_[i]) return;
+    const Mat3 s = to_matrix(p_.sigma(i));
+    const Real rho2 = p_.density[i] * p_.density[i];
+    Eigen::SelfAdjointEigenSolver<MatD<D>> eig(s.template topLeftCorner<D, D>());
+    Vec<D> r = Vec<D>::Zero();
+    for (int a = 0; a < D; ++a) r[a] = eig.eigenvalues()[a] > 0 ? -eps * eig.eigenvalues()[a] / rho2 : 0;
+    const MatD<D> R = eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
+    Mat3 R3 = Mat3::Zero();
+    R3.template topLeftCorner<D, D>() = R;
+    artificial_.row(i) = to_voigt(R3).transpose();
+  });
+}
+
+template <int D>
+void Simulation<D>::compute_forces() {
+  if (spec_.numerics.artificial_stress) {
+    compute_artificial_stress();
+    force_loop<true>();
+  } else {
+    force_loop<false>();
+  }
+}
+
+template <int D>
+template <bool ArtificialStress>
+void Simulation<D>::force_loop() {
+  const Numerics& nm = spec_.numerics;
+  const Real h = h_, eta2 = 0.01 * h_ * h_;
+  const Real inv_wdx = 1.0 / w_dx_;
+  const std::size_t n_walls = spec_.walls.size();
+  const Real dt = dt_;
+  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    const Vec<D> vi = p_.v(i);
+    const Real rho_i = p_.density[i];
+    const MatD<D> si = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>() / (rho_i * rho_i);
+    MatD<D> ri = MatD<D>::Zero();
+    if constexpr (ArtificialStress)
+      ri = to_matrix(artificial_.row(i).transpose()).template topLeftCorner<D, D>();
+    Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero();
+    std::array<Vec<D>, kMaxWalls> a_wall;
+    for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
+    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+      const std::int32_t j = pairs_.j[k];
+      const Vec<D>& grad = pairs_.grad[k];
+      const Vec<D>& dx = pairs_.dx[k];
+      const Real rho_j = p_.density[j];
+      MatD<D> term = si + to_matrix(p_.sigma(j)).template topLeftCorner<D, D>() / (rho_j * rho_j);
+      if constexpr (ArtificialStress) {
+        const Real fij = std::pow(pairs_.w[k] * inv_wdx, nm.artificial_stress_exponent);
+        term += fij * (ri + to_matrix(artificial_.row(j).transpose()).template topLeftCorner<D, D>());
+      }
+      Vec<D> a_pair = p_.mass[j] * (term * grad);
+      const Vec<D> vij = vi - p_.v(j);
+      const Real vr = vij.dot(dx);
+      Vec<D> a_pair_visc = Vec<D>::Zero();
+      if (vr < 0) {
+        const Real mu = h * vr / (dx.squaredNorm() + eta2);
+        const Real c_bar = 0.5 * (p_.wave_speed[i] + p_.wave_speed[j]);
+        const Real rho_bar = 0.5 * (rho_i + rho_j);
+        const Real pi = (-nm.viscosity_alpha * c_bar * mu + nm.viscosity_beta * mu * mu) / rho_bar;
+        a_pair_visc = -p_.mass[j] * pi * grad;
+      }
+      if (j < p_.n_soil) {
+        a_soil += a_pair;
+        a_visc += a_pair_visc;
+      } else {
+        a_wall[p_.wall[j]] += a_pair + a_pair_visc;
+      }
+    }
+    Vec<D> a = a_soil + a_visc + spec_.gravity;
+    Vec<D> a_from_walls = Vec<D>::Zero(), a_fric = Vec<D>::Zero();
+    for (std::size_t w = 0; w < n_walls; ++w) {
+      const WallSpec<D>& wall = spec_.walls[w];
+      if (wall.condition == WallCondition::no_slip) {
+        a_from_walls += a_wall[w];
+        continue;
+      }
+      const Vec<D>& n = wall.normal;
+      const Real fn = a_wall[w].dot(n);
+      a_from_walls += fn * n;
+      if (wall.condition == WallCondition::coulomb && fn > 0) {
+        Vec<D> vt = vi - wall_velocity_[w];
+        vt -= vt.dot(n) * n;
+        const Real speed = vt.norm();
+        if (speed > 0) {
+          const Real stick = dt > 0 ? speed / dt : speed;
+          a_fric -= std::min(wall.friction * fn, stick) * vt / speed;
+        }
+      }
+    }
+    const Vec<D> a_damp = -nm.damping * vi;
+    a += a_from_walls + a_fric + a_damp;
+    p_.acceleration.row(i) = a.transpose();
+    const Real m = p_.mass[i];
+    power_viscous_[i] = m * vi.dot(a_visc);
+    power_friction_[i] = m * vi.dot(a_fric);
+    power_damping_[i] = m * vi.dot(a_damp);
+    power_wall_[i] = m * vi.dot(a_from_walls);
+  });
+}
+
+template <int D>
+void Simulation<D>::compute_velocity_gradient(RowBlock<D * D>& L) {
+  L.setZero(p_.n_soil, D * D);
+  const bool correct = spec_.numerics.gradient_correction;
+  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    const Vec<D> vi = p_.v(i);
+    MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
+    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+      const std::int32_t j = pairs_.j[k];
+      const Real vol = p_.mass[j] / p_.density[j];
+      raw += vol * (p_.v(j) - vi) * pairs_.grad[k].transpose();
+      if (correct) M -= vol * pairs_.grad[k] * pairs_.dx[k].transpose();
+    }
+    if (correct) {
+      const Real det = M.determinant();
+      if (std::abs(det) > 1e-2) raw = raw * M.inverse().transpose();
+    }
+    Eigen::Map<MatD<D>>(L.data() + D * D * i) = raw.transpose();  // row-major storage of L
+  });
+}
+
+template <int D>
+void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
+  const Real dt = dt_;
+  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    const MatD<D> Li = Eigen::Map<const MatD<D>>(L.data() + D * D * i).transpose();
+    Mat3 L3 = Mat3::Zero();
+    L3.template topLeftCorner<D, D>() = Li;
+    const Mat3 rate = 0.5 * (L3 + L3.transpose());
+    const Mat3 spin = 0.5 * (L3 - L3.transpose());
+    p_.density[i] *= std::exp(-rate.trace() * dt);
+    p_.stress.row(i) = jaumann_rotate(p_.sigma(i), spin, dt).transpose();
+    p_.strain_increment.row(i) = (dt * to_voigt(rate)).transpose();
+  });
+  model_->update_all(p_.n_soil, p_.stress.data(), p_.strain_increment.data(), p_.state.data());
+}
+
+template <int D>
+void Simulation<D>::drift() {
+  const Real dt = dt_;
+  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    p_.position.row(i) += dt * p_.velocity.row(i);
+  });
+  for_each_particle(p_.n_soil, p_.n_total, [&](std::ptrdiff_t i) {
+    p_.position.row(i) += dt * wall_velocity_[p_.wall[i]].transpose();
+  });
+}
+
+template <int D>
+void Simulation<D>::check_guards() const {
+  const auto& lo = spec_.domain_lower;
+  const auto& hi = spec_.domain_upper;
+  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) {
+    const char* what = nullptr;
+    if (!p_.velocity.row(i).allFinite()) what = "velocity is not finite";
+    else if (!p_.stress.row(i).allFinite()) what = "stress is not finite";
+    else if (!std::isfinite(p_.density[i]) || !(p_.density[i] > 0)) what = "density is not finite and positive";
+    else if (!p_.position.row(i).allFinite()) what = "position is not finite";
+    else
+      for (int d = 0; d < D; ++d)
+        if (p_.position(i, d) < lo[d] || p_.position(i, d) > hi[d]) what = "position left the domain";
+    if (what) {
+      std::ostringstream msg;
+      msg << "step " << steps_ << ", t = " << time_ << " s: particle " << p_.id[i] << " " << what;
+      throw GuardError(msg.str());
+    }
+  }
+}
+
+template <int D>
+Real Simulation<D>::stable_dt() const {
+  const Real signal = reduce_max(0, p_.n_soil, 0.0, [&](std::ptrdiff_t i) {
+    return p_.wave_speed[i] + p_.velocity.row(i).norm();
+  });
+  const Real amax = reduce_max(0, p_.n_soil, 0.0, [&](std::ptrdiff_t i) {
+    return p_.acceleration.row(i).norm();
+  });
+  Real dt = spec_.numerics.max_dt;
+  if (signal > 0) dt = std::min(dt, spec_.numerics.cfl * h_ / signal);
+  if (amax > 0) dt = std::min(dt, spec_.numerics.force_factor * std::sqrt(h_ / amax));
+  if (!std::isfinite(dt)) throw GuardError("no finite stable time step (no wave speed, no acceleration, no max_dt)");
+  return dt;
+}
+
+template <int D>
+void Simulation<D>::step() {
+  update_walls_activity();
+  build_neighbours();
+  fill_walls(false);
+  compute_forces();
+  // kick: v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n
+  const Real kick = 0.5 * (dt_previous_ + dt_);
+  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    p_.velocity.row(i) += kick * p_.acceleration.row(i);
+  });
+  fill_walls(true);
+  compute_velocity_gradient(grad_v_);
+  // stress power with sigma^n and D^{n+1/2}, before the stress is updated
+  Real internal = 0, viscous = 0, friction = 0, damping = 0, wall = 0;
+  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) {
+    const MatD<D> Li = Eigen::Map<const MatD<D>>(grad_v_.data() + D * D * i).transpose();
+    const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>();
+    internal += p_.mass[i] / p_.density[i] * (s.cwiseProduct(0.5 * (Li + Li.transpose()))).sum();
+    viscous -= power_viscous_[i];
+    friction -= power_friction_[i];
+    damping -= power_damping_[i];
+    wall += power_wall_[i];
+  }
+  update_density_and_stress(grad_v_);
+  drift();
+  ledger_.internal += dt_ * internal;
+  ledger_.viscous += dt_ * viscous;
+  ledger_.friction += dt_ * friction;
+  ledger_.damping += dt_ * damping;
+  ledger_.wall += dt_ * wall;
+  time_ += dt_;
+  ++steps_;
+  check_guards();
+  model_->wave_speed_all(p_.n_soil, p_.stress.data(), p_.state.data(), p_.density.data(),
+                         p_.wave_speed.data());
+  dt_previous_ = dt_;
+  dt_ = stable_dt();
+}
+
+template <int D>
+long Simulation<D>::advance(Real t_target, long max_steps,
+                            const std::function<void(long, Real)>& progress, long every) {
+  long done = 0;
+  while (time_ < t_target && done < max_steps) {
+    const Real natural = dt_;
+    const Real remaining = t_target - time_;
+    // land exactly on t_target: the last step is shortened, or the last two share the rest
+    const bool last = remaining <= natural;
+    if (last) dt_ = remaining;
+    else if (remaining < 2.0 * natural) dt_ = 0.5 * remaining;
+    step();
+    if (last) time_ = t_target;
+    ++done;
+    if (progress && every > 0 && done % every == 0) progress(steps_, time_);
+  }
+  return done;
+}
+
+template <int D>
+Real Simulation<D>::kinetic_energy() const {
+  Real e = 0;
+  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) e += 0.5 * p_.mass[i] * p_.velocity.row(i).squaredNorm();
+  return e;
+}
+
+template <int D>
+Real Simulation<D>::potential_energy() const {
+  Real e = 0;
+  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) e -= p_.mass[i] * spec_.gravity.dot(p_.x(i));
+  return e;
+}
+
+template <int D>
+RowBlock<D * D> Simulation<D>::velocity_gradient() {
+  update_walls_activity();
+  grid_.build(p_.position, active_, 2.0 * h_);
+  with_kernel<D>(spec_.numerics.kernel, h_, [&](const auto& kernel) {
+    grid_.find_pairs(p_.position, active_, p_.n_soil, kernel, pairs_);
+  });
+  fill_walls(false);
+  RowBlock<D * D> L;
+  compute_velocity_gradient(L);
+  return L;
+}
+
+template <int D>
+void Simulation<D>::zero_velocities() {
+  p_.velocity.setZero();
+  p_.acceleration.setZero();
+  dt_previous_ = 0;
+  dt_ = stable_dt();
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sphsand
