@@ -150,9 +150,18 @@ def resolve(source) -> ResolvedScene:
 
     blocks, velocities = [], []
     for k, body in enumerate(config["bodies"]):
-        lo = _vector(body["box"]["lower"], dim, f"bodies[{k}].box.lower")
-        hi = _vector(body["box"]["upper"], dim, f"bodies[{k}].box.upper")
-        x = _lattice(lo, hi, dx, f"bodies[{k}].box")
+        if "disc" in body:
+            if dim != 2:
+                raise ConfigError(f"scene: bodies[{k}].disc is only allowed in 2D; allowed in 3D: box")
+            c = np.array(_vector(body["disc"]["centre"], dim, f"bodies[{k}].disc.centre"))
+            r = float(body["disc"]["radius"])
+            lo, hi = (c - r).tolist(), (c + r).tolist()
+            x = _lattice(lo, hi, dx, f"bodies[{k}].disc")
+            x = x[np.sum((x - c) ** 2, axis=1) <= r * r]
+        else:
+            lo = _vector(body["box"]["lower"], dim, f"bodies[{k}].box.lower")
+            hi = _vector(body["box"]["upper"], dim, f"bodies[{k}].box.upper")
+            x = _lattice(lo, hi, dx, f"bodies[{k}].box")
         v = np.zeros_like(x)
         if "velocity" in body:
             v += np.array(_vector(body["velocity"], dim, f"bodies[{k}].velocity"))

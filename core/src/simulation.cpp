@@ -138,6 +138,15 @@ void Simulation<D>::fill_walls(bool velocity_only) {
     }
     p_.velocity.row(w) = vd.transpose();
     if (!velocity_only) {
+      if (wall.condition != WallCondition::no_slip) {
+        // mirror image across the wall plane: sigma_w = R sigma R, R = I - 2 n n^T, so the
+        // normal-tangential shear changes sign and the wall carries no shear traction
+        Mat3 R = Mat3::Identity();
+        Vec3 n3 = Vec3::Zero();
+        n3.template head<D>() = wall.normal;
+        R -= 2.0 * n3 * n3.transpose();
+        sigma = to_voigt(R * to_matrix(sigma) * R);
+      }
       p_.stress.row(w) = (sigma / sum_w).transpose();
       p_.density[w] = rho / sum_w;
       p_.wave_speed[w] = c / sum_w;
@@ -164,17 +173,38 @@ void Simulation<D>::compute_artificial_stress() {
 }
 
 template <int D>
-void Simulation<D>::compute_forces() {
-  if (spec_.numerics.artificial_stress) {
-    compute_artificial_stress();
-    force_loop<true>();
-  } else {
-    force_loop<false>();
-  }
+void Simulation<D>::compute_corrections() {
+  correction_.resize(p_.n_total, D * D);
+  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
+    MatD<D> C = MatD<D>::Identity();
+    if (active_[i] && i < p_.n_soil) {
+      MatD<D> M = MatD<D>::Zero();
+      for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+        const std::int32_t j = pairs_.j[k];
+        M -= (p_.mass[j] / p_.density[j]) * pairs_.grad[k] * pairs_.dx[k].transpose();
+      }
+      // a particle with too few neighbours (a lone particle, a line) keeps the plain gradient
+      if (std::abs(M.determinant()) > 1e-2) C = M.inverse();
+    }
+    Eigen::Map<Eigen::Matrix<Real, D, D, Eigen::RowMajor>>(correction_.data() + D * D * i) = C;
+  });
 }
 
 template <int D>
-template <bool ArtificialStress>
+void Simulation<D>::compute_forces() {
+  const bool as = spec_.numerics.artificial_stress, corr = spec_.numerics.gradient_correction;
+  if (as) compute_artificial_stress();
+  if (corr) compute_corrections();  // used by the velocity gradient of this step
+  // The corrected gradient enters the velocity gradient only. Used in the momentum equation too
+  // (symmetrised, (C_i + C_j)/2), it conserves momentum and is consistent in the interior, but
+  // it made free-surface particles unstable in the geostatic column (stress checkerboard of
+  // +-50 rho g H at the top layer), so the force loop keeps the plain kernel gradient.
+  if (as) force_loop<true, false>();
+  else force_loop<false, false>();
+}
+
+template <int D>
+template <bool ArtificialStress, bool Corrected>
 void Simulation<D>::force_loop() {
   const Numerics& nm = spec_.numerics;
   const Real h = h_, eta2 = 0.01 * h_ * h_;
@@ -191,9 +221,14 @@ void Simulation<D>::force_loop() {
     Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero();
     std::array<Vec<D>, kMaxWalls> a_wall;
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
+    using RowMat = Eigen::Matrix<Real, D, D, Eigen::RowMajor>;
+    MatD<D> Ci = MatD<D>::Identity();
+    if constexpr (Corrected) Ci = Eigen::Map<const RowMat>(correction_.data() + D * D * i);
     for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
       const std::int32_t j = pairs_.j[k];
-      const Vec<D>& grad = pairs_.grad[k];
+      Vec<D> grad = pairs_.grad[k];
+      if constexpr (Corrected)
+        grad = 0.5 * (Ci + Eigen::Map<const RowMat>(correction_.data() + D * D * j)) * grad;
       const Vec<D>& dx = pairs_.dx[k];
       const Real rho_j = p_.density[j];
       MatD<D> term = si + to_matrix(p_.sigma(j)).template topLeftCorner<D, D>() / (rho_j * rho_j);
@@ -223,21 +258,17 @@ void Simulation<D>::force_loop() {
     Vec<D> a_from_walls = Vec<D>::Zero(), a_fric = Vec<D>::Zero();
     for (std::size_t w = 0; w < n_walls; ++w) {
       const WallSpec<D>& wall = spec_.walls[w];
-      if (wall.condition == WallCondition::no_slip) {
-        a_from_walls += a_wall[w];
-        continue;
-      }
+      a_from_walls += a_wall[w];
+      if (wall.condition != WallCondition::coulomb) continue;
       const Vec<D>& n = wall.normal;
       const Real fn = a_wall[w].dot(n);
-      a_from_walls += fn * n;
-      if (wall.condition == WallCondition::coulomb && fn > 0) {
-        Vec<D> vt = vi - wall_velocity_[w];
-        vt -= vt.dot(n) * n;
-        const Real speed = vt.norm();
-        if (speed > 0) {
-          const Real stick = dt > 0 ? speed / dt : speed;
-          a_fric -= std::min(wall.friction * fn, stick) * vt / speed;
-        }
+      if (fn <= 0) continue;
+      Vec<D> vt = vi - wall_velocity_[w];
+      vt -= vt.dot(n) * n;
+      const Real speed = vt.norm();
+      if (speed > 0) {
+        const Real stick = dt > 0 ? speed / dt : speed;
+        a_fric -= std::min(wall.friction * fn, stick) * vt / speed;
       }
     }
     const Vec<D> a_damp = -nm.damping * vi;
@@ -255,20 +286,16 @@ template <int D>
 void Simulation<D>::compute_velocity_gradient(RowBlock<D * D>& L) {
   L.setZero(p_.n_soil, D * D);
   const bool correct = spec_.numerics.gradient_correction;
+  using RowMat = Eigen::Matrix<Real, D, D, Eigen::RowMajor>;
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
-    MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
+    MatD<D> raw = MatD<D>::Zero();
     for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
       const std::int32_t j = pairs_.j[k];
-      const Real vol = p_.mass[j] / p_.density[j];
-      raw += vol * (p_.v(j) - vi) * pairs_.grad[k].transpose();
-      if (correct) M -= vol * pairs_.grad[k] * pairs_.dx[k].transpose();
+      raw += (p_.mass[j] / p_.density[j]) * (p_.v(j) - vi) * pairs_.grad[k].transpose();
     }
-    if (correct) {
-      const Real det = M.determinant();
-      if (std::abs(det) > 1e-2) raw = raw * M.inverse().transpose();
-    }
-    Eigen::Map<MatD<D>>(L.data() + D * D * i) = raw.transpose();  // row-major storage of L
+    if (correct) raw = raw * Eigen::Map<const RowMat>(correction_.data() + D * D * i).transpose();
+    Eigen::Map<RowMat>(L.data() + D * D * i) = raw;
   });
 }
 
@@ -416,6 +443,7 @@ RowBlock<D * D> Simulation<D>::velocity_gradient() {
     grid_.find_pairs(p_.position, active_, p_.n_soil, kernel, pairs_);
   });
   fill_walls(false);
+  if (spec_.numerics.gradient_correction) compute_corrections();
   RowBlock<D * D> L;
   compute_velocity_gradient(L);
   return L;

@@ -125,8 +125,18 @@ $defs:
   body:
     type: object
     additionalProperties: false
-    required: [box]
+    oneOf:
+      - required: [box]
+      - required: [disc]
     properties:
+      disc:
+        type: object
+        additionalProperties: false
+        required: [centre, radius]
+        description: "2D disc (lattice points within the radius)"
+        properties:
+          centre: {$ref: "#/$defs/point"}
+          radius: {type: number, exclusiveMinimum: 0}
       box:
         type: object
         additionalProperties: false
@@ -198,7 +208,7 @@ $defs:
     default: {}
     properties:
       kernel: {enum: [wendland_c2, cubic_spline], default: wendland_c2}
-      h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.3, description: "smoothing length ratio"}
+      h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.5, description: "smoothing length ratio h/dx"}
       cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
       force_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25}
       max_dt: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "upper bound of dt (s)"}
@@ -207,7 +217,7 @@ $defs:
       artificial_stress: {type: boolean, default: false}
       artificial_stress_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.3}
       artificial_stress_exponent: {type: number, minimum: 1, maximum: 10, default: 4.0}
-      gradient_correction: {type: boolean, default: false, description: "Bonet & Lok (1999) corrected velocity gradient"}
+      gradient_correction: {type: boolean, default: true, description: "Bonet & Lok (1999) corrected velocity gradient (objective under rigid rotation near free surfaces)"}
       damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
       sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 10}
       threads: {type: integer, minimum: 0, maximum: 1024, default: 0, description: "OpenMP threads, 0 = environment default"}

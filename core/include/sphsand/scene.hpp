@@ -15,7 +15,7 @@ namespace sphsand {
 
 struct Numerics {
   KernelKind kernel = KernelKind::wendland_c2;
-  Real h_over_dx = 1.3;           ///< smoothing length ratio h/dx
+  Real h_over_dx = 1.5;           ///< smoothing length ratio h/dx
   Real cfl = 0.2;                 ///< dt = cfl h / max(c_i + |v_i|)
   Real force_factor = 0.25;       ///< dt <= force_factor sqrt(h / max|a_i|)
   Real max_dt = std::numeric_limits<Real>::infinity();
@@ -24,7 +24,7 @@ struct Numerics {
   bool artificial_stress = false; ///< Gray, Monaghan & Swift (2001)
   Real artificial_stress_epsilon = 0.3;
   Real artificial_stress_exponent = 4.0;
-  bool gradient_correction = false;  ///< Bonet & Lok (1999) corrected velocity gradient
+  bool gradient_correction = true;   ///< Bonet & Lok (1999) corrected velocity gradient
   Real damping = 0.0;             ///< viscous damping coefficient c_d (1/s): a -= c_d v
   int sort_interval = 10;         ///< re-sort material particles by cell every n steps
 };

@@ -7,8 +7,12 @@
 //   constitutive update (sigma^{n+1}) -> drift (x^{n+1}) -> guards -> next dt.
 // Momentum: Dv_i/Dt = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I
 //                     + f_ij^n (R_i + R_j)) . grad_i W_ij + g   (Bui et al. 2008, Eq. 37).
-// Velocity gradient: L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij, optionally times
-// M_i^{-T} with M_i = sum_j (m_j/rho_j) grad_i W_ij (x) (x_j - x_i) (Bonet & Lok 1999).
+// Velocity gradient: L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij.
+// Kernel-gradient correction (Bonet & Lok 1999), optional: C_i = M_i^{-1} with
+// M_i = sum_j (m_j/rho_j) grad_i W_ij (x) (x_j - x_i); then L_i uses C_i grad_i W_ij (exact for
+// linear fields) and the momentum equation uses the symmetrised G_ij = (C_i + C_j)/2 grad_i W_ij,
+// which keeps the pair forces antisymmetric (linear momentum still conserved to round-off) and
+// makes the stress divergence first-order consistent in the interior.
 #pragma once
 
 #include <functional>
@@ -83,9 +87,10 @@ class Simulation {
   void build_neighbours();
   void fill_walls(bool velocity_only);
   void compute_forces();
-  template <bool ArtificialStress>
+  template <bool ArtificialStress, bool Corrected>
   void force_loop();
   void compute_artificial_stress();
+  void compute_corrections();
   void compute_velocity_gradient(RowBlock<D * D>& L);
   void update_density_and_stress(const RowBlock<D * D>& L);
   void drift();
@@ -101,6 +106,7 @@ class Simulation {
   std::vector<Vec<D>> wall_velocity_;  ///< per wall at the current time
   RowBlock<6> artificial_;             ///< R_i, Voigt (only when enabled)
   RowBlock<D * D> grad_v_;
+  RowBlock<D * D> correction_;         ///< C_i = M_i^{-1} (Bonet & Lok), row-major, when enabled
   Column power_viscous_, power_friction_, power_damping_, power_wall_;
   Real h_ = 0, w_dx_ = 0;
   Real time_ = 0, dt_ = 0, dt_previous_ = 0;

@@ -11,10 +11,13 @@
 //   velocity  v~ = sum_f v_f W_wf / sum W_wf, then
 //             no_slip:              v_w = 2 v_wall - v~
 //             free_slip / coulomb:  normal part 2 v_wall.n - v~.n, tangential part v~.t.
-// Forces: the material particle i receives the usual pair forces from the dummies. For
-// free_slip the tangential part of the summed force of one wall is removed; for coulomb it is
-// replaced by Coulomb friction opposing the tangential slip velocity, of magnitude
-// min(mu |F_n|, m |v_t| / dt) (sticking when the slip would reverse within the step).
+// For free_slip and coulomb walls the dummy stress is the mirror image R sigma_w R across the
+// wall plane (R = I - 2 n n^T: no shear traction), the symmetric extension of the material.
+// Forces: the material particle i receives the usual pair forces from the dummies (they are part
+// of the discrete stress divergence near the wall). A coulomb wall adds Coulomb friction
+// opposing the tangential slip velocity, of magnitude min(mu F_n, |v_t| / dt) per unit mass,
+// with F_n the normal component of the summed pair force of that wall (sticking when the slip
+// would reverse within the step).
 // A wall can move with a prescribed velocity in [motion_start, motion_end) and be removed at
 // removal_time (its dummies are then inactive): that is the gate.
 #pragma once

@@ -1,0 +1,60 @@
+"""Bad scenes raise a ValueError (ConfigError) naming the key and what is allowed."""
+
+import copy
+
+import pytest
+
+from sphsand import ConfigError, resolve
+
+GOOD = {
+    "spacing": 0.01,
+    "domain": {"lower": [-0.1, -0.1], "upper": [0.5, 0.3]},
+    "material": {"model": "drucker_prager", "set": "bui2008_aluminium"},
+    "bodies": [{"box": {"lower": [0, 0], "upper": [0.2, 0.1]}}],
+    "walls": [{"name": "base", "normal": [0, 1], "span": [[-0.05, 0], [0.45, 0]]}],
+}
+
+
+def mutate(path, value=None, delete=False):
+    scene = copy.deepcopy(GOOD)
+    node = scene
+    for key in path[:-1]:
+        node = node[key]
+    if delete:
+        del node[path[-1]]
+    else:
+        node[path[-1]] = value
+    return scene
+
+
+CASES = [
+    ("negative spacing", mutate(["spacing"], -0.01), ["spacing", "-0.01", "> 0"]),
+    ("unknown model", mutate(["material", "model"], "mohr_coulomb"), ["material.model", "mohr_coulomb", "linear_elastic", "drucker_prager", "simsand"]),
+    ("unknown kernel", {**GOOD, "numerics": {"kernel": "gaussian"}}, ["numerics.kernel", "gaussian", "wendland_c2", "cubic_spline"]),
+    ("missing parameter", {**GOOD, "material": {"model": "linear_elastic", "density": 2000, "parameters": {"youngs_modulus": 1e6}}},
+     ["material.parameters.poisson_ratio", "missing", "youngs_modulus"]),
+    ("wall outside the domain", mutate(["walls", 0, "span"], [[-0.05, 0], [0.9, 0]]), ["walls[0]", "outside the domain"]),
+    ("unknown key", {**GOOD, "viscosity": 1.0}, ["viscosity", "allowed", "spacing"]),
+    ("unknown nested key", mutate(["walls", 0, "mu"], 0.3), ["mu", "walls[0]", "friction"]),
+    ("wrong type", mutate(["spacing"], "fine"), ["spacing", "fine", "number"]),
+    ("spacing larger than the body", mutate(["spacing"], 0.5), ["spacing", "0.5", "larger than bodies[0].box"]),
+    ("contradictory set and model", mutate(["material", "model"], "simsand"), ["material.set", "bui2008_aluminium", "contradicts"]),
+    ("dilatancy above friction", {**GOOD, "material": {"model": "drucker_prager", "set": "bui2008_aluminium", "parameters": {"dilatancy_angle": 30}}},
+     ["dilatancy_angle", "30", "friction_angle"]),
+]
+
+
+@pytest.mark.parametrize("label,scene,words", CASES, ids=[c[0] for c in CASES])
+def test_bad_scene_names_key_and_allowed(label, scene, words):
+    with pytest.raises(ValueError) as info:
+        resolve(scene)
+    assert isinstance(info.value, ConfigError)
+    text = str(info.value)
+    for word in words:
+        assert word in text, (word, text)
+
+
+def test_good_scene_resolves():
+    s = resolve(GOOD)
+    assert s.derived["n_particles"] == 20 * 10
+    assert s.config["numerics"]["kernel"] == "wendland_c2"

@@ -1,0 +1,56 @@
+"""Linear momentum is conserved to round-off without walls (pairwise-antisymmetric forces);
+angular momentum of a spinning elastic disc drifts only slowly (the stress form of SPH does not
+conserve it exactly): its drift over a quarter turn is measured and bounded."""
+
+import numpy as np
+
+from sphsand import Simulation
+
+from scenes import ELASTIC, block
+
+
+def test_linear_momentum_round_off(rng):
+    sim = Simulation(block([0, 0], [0.1, 0.08], 0.005, numerics={"artificial_stress": True,
+                                                                  "viscosity_beta": 1.0}))
+    v = rng.normal(0.0, 0.5, size=sim.velocity.shape)
+    sim.velocity[:] = v
+    m = np.array(sim.mass)
+    p0 = (m[:, None] * sim.velocity).sum(axis=0)
+    scale = (m[:, None] * np.abs(sim.velocity)).sum()
+    for _ in range(300):
+        sim.step()
+    p1 = (np.array(sim.mass)[:, None] * sim.velocity).sum(axis=0)
+    assert np.max(np.abs(p1 - p0)) < 1e-13 * scale
+
+
+def angular_momentum(sim):
+    x, v, m = np.array(sim.position), np.array(sim.velocity), np.array(sim.mass)
+    c = (m[:, None] * x).sum(0) / m.sum()
+    r = x - c
+    return float((m * (r[:, 0] * v[:, 1] - r[:, 1] * v[:, 0])).sum())
+
+
+def spin_drift(corrected: bool, turns: float) -> float:
+    omega = 20.0  # rim speed 2 m/s against c_P = 34.6 m/s
+    scene = {"spacing": 0.005, "material": ELASTIC, "gravity": [0, 0],
+             "numerics": {"gradient_correction": corrected},
+             "bodies": [{"disc": {"centre": [0.0, 0.0], "radius": 0.1}, "angular_velocity": omega}]}
+    sim = Simulation(scene)
+    L0 = angular_momentum(sim)
+    sim.advance(turns * 2 * np.pi / omega)
+    drift = abs(angular_momentum(sim) - L0) / abs(L0)
+    print(f"angular momentum drift, corrected={corrected}, {turns} turn: {drift:.2e} ({sim.steps} steps)")
+    return drift
+
+
+def test_angular_momentum_drift_of_spinning_disc():
+    """Default numerics (corrected velocity gradient): the drift over a quarter turn stays below
+    1e-3 (measured 1e-5)."""
+    assert spin_drift(True, 0.25) < 1e-3
+
+
+def test_plain_gradient_is_not_objective_at_free_surface():
+    """With the plain kernel gradient, rigid rotation produces a spurious strain rate at the free
+    surface (the kernel is truncated there), stresses build up and angular momentum is lost:
+    > 10 % in a quarter turn. This is why the corrected gradient is the default."""
+    assert spin_drift(False, 0.25) > 0.1
