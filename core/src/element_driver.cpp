@@ -60,14 +60,39 @@ ElementPath run_element_path(const ConstitutiveModel& model, ElementKind kind, d
         model.update(s, strain(da, d), st);
         return -0.5 * (s[1] + s[2]) - p0;  // sigma'_r - p0
       };
+      // secant from the last increment's lateral strain; if that stalls (non-smooth response
+      // at large increments), bracket the root (sigma'_r grows with d) and use regula falsi
       double d_prev = dr + 1e-3 * da + 1e-12, r_prev = lateral(d_prev, s_new, st_new);
       double r = lateral(dr, s_new, st_new);
-      for (int it = 0; it < 50 && std::abs(r) > 1e-10 * p0; ++it) {  // secant iterations
+      const double tol = 1e-10 * p0;
+      for (int it = 0; it < 30 && std::abs(r) > tol; ++it) {
         const double slope = (r - r_prev) / (dr - d_prev);
-        if (slope == 0 || !std::isfinite(slope)) break;
+        if (!(slope > 0) || !std::isfinite(slope)) break;
         d_prev = dr;
         r_prev = r;
         dr -= r / slope;
+        r = lateral(dr, s_new, st_new);
+      }
+      if (!(std::abs(r) <= tol)) {
+        double lo = dr, hi = dr, r_lo = r, r_hi = r, step = std::max(da, 1e-12);
+        for (int it = 0; it < 60 && r_lo > 0; ++it) r_lo = lateral(lo -= step, s_new, st_new), step *= 2;
+        step = std::max(da, 1e-12);
+        for (int it = 0; it < 60 && r_hi < 0; ++it) r_hi = lateral(hi += step, s_new, st_new), step *= 2;
+        if (!(r_lo <= 0 && r_hi >= 0))
+          throw std::runtime_error("drained triaxial: no lateral strain holds the cell pressure at step " +
+                                   std::to_string(k));
+        for (int it = 0; it < 200; ++it) {
+          dr = (r_hi - r_lo > 0) ? lo - r_lo * (hi - lo) / (r_hi - r_lo) : 0.5 * (lo + hi);
+          if (!(dr > lo && dr < hi)) dr = 0.5 * (lo + hi);
+          r = lateral(dr, s_new, st_new);
+          if (std::abs(r) <= tol || hi - lo < 1e-15) break;
+          if (r < 0) { lo = dr; r_lo = r; } else { hi = dr; r_hi = r; }
+          if (it % 3 == 2) {  // keep the bracket shrinking even when one side sticks
+            const double mid = 0.5 * (lo + hi);
+            const double rm = lateral(mid, s_new, st_new);
+            if (rm < 0) { lo = mid; r_lo = rm; } else { hi = mid; r_hi = rm; }
+          }
+        }
         r = lateral(dr, s_new, st_new);
       }
       if (std::abs(r) > 1e-6 * p0)

@@ -138,10 +138,12 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
     return true;
   }
   sig = trial;
+  const Real eps_d0 = eps_d;
   for (int it = 0; it < p_.max_iterations; ++it) {
     const SimsandPoint r = evaluate(sig, e_new, eps_d);
     if (r.f <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) {
       e = e_new;
+      if (it > 0) return backward_euler(sig, trial, e_new, eps_d0, eps_d, K, G);
       return true;
     }
     const Voigt6 n = yield_gradient(sig, e_new, eps_d);
@@ -155,6 +157,41 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
     if (mean(sig) <= p_.tension_cutoff) {
       to_apex(sig);
       return true;
+    }
+  }
+  return false;
+}
+
+bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d,
+                             Real K, Real G) const {
+  // The cutting plane takes the flow direction at the trial state, which overshoots the stress
+  // ratio by 3G d(eps_d)/p' (large at low p'), and can then get the sign of the dilatancy
+  // A_d (M_pt - eta) wrong near the phase-transformation line. Refine to the backward-Euler
+  // return sigma = trial - dlambda D:m(sigma), f(sigma, eps_d0 + dlambda) = 0, by a fixed point
+  // on m started from the cutting-plane result, with a scalar Newton solve for dlambda.
+  const Voigt6 I = identity_voigt();
+  Real dlambda = eps_d - eps_d0;
+  for (int outer = 0; outer < 20; ++outer) {
+    const Voigt6 m = flow_direction(sig, e);
+    const Voigt6 Dm = 2.0 * G * deviator(m) + K * trace(m) * I;
+    Voigt6 s_new = sig;
+    for (int it = 0; it < p_.max_iterations; ++it) {
+      s_new = trial - dlambda * Dm;
+      if (mean(s_new) <= p_.tension_cutoff) return false;
+      const SimsandPoint r = evaluate(s_new, e, eps_d0 + dlambda);
+      if (std::abs(r.f) <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) break;
+      const Voigt6 n = yield_gradient(s_new, e, eps_d0 + dlambda);
+      const Real slope = contract(n, Dm) + r.p * hardening_modulus(s_new, e, eps_d0 + dlambda);
+      if (!(slope > 0)) return false;
+      dlambda += r.f / slope;
+      if (!(dlambda >= 0)) return false;
+    }
+    const Real change = (s_new - sig).cwiseAbs().maxCoeff();
+    sig = s_new;
+    eps_d = eps_d0 + dlambda;
+    if (change <= 1e-10 * std::max(std::abs(mean(sig)), p_.min_pressure)) {
+      const SimsandPoint r = evaluate(sig, e, eps_d);
+      return r.f <= p_.yield_tolerance * std::max(r.p, p_.min_pressure);
     }
   }
   return false;

@@ -10,8 +10,9 @@
 //   yield        f = q - H p',  H = M_p eps_d^p / (k_p + eps_d^p)   (Table 1's q/p' - H times p')
 //   flow         dg/dp' = A_d (M_pt - q/p'),  dg/dq = 1
 //   void ratio   de = -(1 + e) d eps_v
-// Stress integration: cutting plane (Ortiz & Simo 1986) with automatic sub-stepping; see
-// simsand.cpp. Low-pressure safeguards (physics.md 1.4): stiffness from max(p', p_min), tension
+// Stress integration: cutting plane (Ortiz & Simo 1986) as the predictor, refined to the
+// backward-Euler return (flow direction at the final stress), with automatic sub-stepping when
+// an increment is too large or a return fails; see simsand.cpp. Low-pressure safeguards (physics.md 1.4): stiffness from max(p', p_min), tension
 // cut-off to the apex p' = p_t, the yield test in the multiplied form (no division by p'), the
 // void ratio kept in [void_ratio_lower, void_ratio_upper].
 // State: [void_ratio, deviatoric_plastic_strain].
@@ -83,6 +84,8 @@ class Simsand final : public ModelBase<Simsand> {
   Real tan_peak(Real e, Real ec) const;
   /// One sub-step; returns false when the cutting plane did not converge.
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
+  bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,
+                      Real G) const;
   SimsandParams p_;
   Real tan_mu_ = 0;
 };

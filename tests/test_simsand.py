@@ -1,0 +1,166 @@
+"""SIMSAND at a material point (Yin et al. 2018, Tables 1-2; physics.md section 1)."""
+
+import numpy as np
+import pytest
+
+from sphsand import element
+
+PHI_C = np.radians(31.5)
+M_C = 6 * np.sin(PHI_C) / (3 - np.sin(PHI_C))
+P_AT = 101.3e3
+
+
+def e_crit(p):
+    return 0.977 - 0.0596 * (p / P_AT) ** 0.365
+
+
+@pytest.fixture(scope="module")
+def toyoura():
+    return element.model("toyoura", e0=0.9)
+
+
+@pytest.fixture(scope="module")
+def triaxial_runs():
+    return {(e0, p0): element.drained_triaxial(e0=e0, p0=p0, axial_strain=1.0, increment=1e-5)
+            for e0 in (0.75, 0.85, 0.95, 1.05) for p0 in (100e3, 5e3)}
+
+
+@pytest.mark.parametrize("p0", [100e3, 5e3])
+@pytest.mark.parametrize("e0", [0.75, 0.85, 0.95, 1.05])
+def test_drained_triaxial_ends_on_critical_state(triaxial_runs, e0, p0):
+    end = triaxial_runs[(e0, p0)].isel(eps_a=-1)
+    p = float(end.p)
+    assert float(end.eta) == pytest.approx(M_C, rel=0.01)
+    assert float(end.e) == pytest.approx(e_crit(p), rel=0.01)
+    assert p == pytest.approx(p0 / (1 - M_C / 3), rel=0.01)  # the drained stress path, q = 3 (p - p0)
+
+
+@pytest.mark.parametrize("p0", [100e3, 5e3])
+def test_dense_peaks_softens_and_dilates(triaxial_runs, p0):
+    ds = triaxial_runs[(0.75, p0)]
+    eta, ev = ds.eta.values, ds.eps_v.values
+    k = int(eta.argmax())
+    assert eta[k] > 1.05 * M_C and 0 < k < len(eta) - 1
+    assert eta[-1] < 0.85 * eta[k]  # softening after the peak
+    assert ev[: k].max() > 0  # initial contraction
+    assert ev[-1] < -0.02  # then dilation
+
+
+@pytest.mark.parametrize("p0", [100e3, 5e3])
+def test_loose_hardens_monotonically_and_contracts(triaxial_runs, p0):
+    """q rises monotonically; the sample contracts monotonically as long as it is looser than
+    critical (e > e_c(p')). Near the critical state the drained path keeps raising p', so the
+    elastic compression dp'/K carries e a hair below e_c(p') and the (then dense) sample dilates
+    back: that wobble is a genuine model response and stays below 0.5 % of the contraction
+    (measured 0.14 % at 100 kPa, 0.43 % at 5 kPa); the sample never dilates past its initial
+    volume."""
+    ds = triaxial_runs[(1.05, p0)]
+    q, ev, e, p = ds.q.values, ds.eps_v.values, ds.e.values, ds.p.values
+    assert np.all(np.diff(q) >= -1e-9 * q.max())
+    loose = e > e_crit(p)
+    first_critical = int(np.argmin(loose))
+    assert first_critical > 0 and not loose[first_critical]
+    assert np.all(np.diff(ev[: first_critical + 1]) >= 0)
+    assert ev.max() - ev[-1] < 5e-3 * ev.max()
+    assert ev.min() >= 0 and ev[-1] > 0.02
+
+
+def test_isotropic_compression_is_elastic_with_k_of_the_formula():
+    ds = element.isotropic_compression(e0=0.9, p0=50e3, axial_strain=0.002, increment=1e-6, record_every=1)
+    assert np.abs(ds.q.values).max() < 1e-6 * ds.p.values.max()
+    assert np.abs(ds.deviatoric_plastic_strain.values).max() == 0.0
+    p, ev, e = ds.p.values, ds.eps_v.values, ds.e.values
+    k_numeric = np.diff(p) / np.diff(ev)
+    p_start, e_start = p[:-1], e[:-1]  # the update uses explicit moduli at the start of the increment
+    k_formula = 130 * P_AT * (2.97 - e_start) ** 2 / (1 + e_start) * (p_start / P_AT) ** 0.5
+    assert np.allclose(k_numeric, k_formula, rtol=1e-6)
+
+
+def lode_state(kind, p, q):
+    if kind == "txc":
+        return np.array([p + 2 * q / 3, p - q / 3, p - q / 3, 0, 0, 0])
+    return np.array([p + q / 3, p + q / 3, p - 2 * q / 3, 0, 0, 0])
+
+
+@pytest.mark.parametrize("e", [0.7, 0.9, 1.05])
+def test_extension_to_compression_strength_ratio_is_the_lode_function(toyoura, e):
+    """At fixed p', e and eps_d the TXE yield q is c q_TXC with c = (3 - sin phi_p)/(3 + sin phi_p):
+    extension follows Mohr-Coulomb, M_TXE = 6 sin phi_p / (3 + sin phi_p)."""
+    p, eps_d = 20e3, 0.02
+    txc = toyoura.simsand_evaluate(lode_state("txc", p, 1.0), e, eps_d)
+    txe = toyoura.simsand_evaluate(lode_state("txe", p, 1.0), e, eps_d)
+    assert txc["s3"] == pytest.approx(1.0) and txe["s3"] == pytest.approx(-1.0)
+    tan_phi_p = (txc["e_c"] / e) ** 2.4 * np.tan(PHI_C)
+    s = np.sin(np.arctan(tan_phi_p))
+    assert txe["hardening"] / txc["hardening"] == pytest.approx((3 - s) / (3 + s), rel=1e-10)
+    chi = eps_d / (0.0044 + eps_d)
+    assert txe["hardening"] == pytest.approx(6 * s / (3 + s) * chi, rel=1e-10)
+
+
+def random_stress(rng, p_lo=2e3, p_hi=300e3):
+    p = rng.uniform(p_lo, p_hi)
+    dev = rng.normal(size=6)
+    dev[:3] -= dev[:3].mean()
+    q = np.sqrt(1.5 * (np.sum(dev[:3] ** 2) + 2 * np.sum(dev[3:] ** 2)))
+    return dev * (rng.uniform(0.05, 1.4) * p / q) + p * np.array([1, 1, 1, 0, 0, 0])
+
+
+def test_analytic_derivatives_match_finite_differences(toyoura, rng):
+    for _ in range(200):
+        sig = random_stress(rng)
+        e, eps_d = rng.uniform(0.65, 1.1), rng.uniform(1e-4, 0.2)
+        n = np.asarray(toyoura.simsand_yield_gradient(sig, e, eps_d))
+        h = 1e-6 * sig[:3].mean()
+        fd = np.zeros(6)
+        for k in range(6):
+            d = np.zeros(6)
+            d[k] = h
+            fp = toyoura.simsand_evaluate(sig + d, e, eps_d)["f"]
+            fm = toyoura.simsand_evaluate(sig - d, e, eps_d)["f"]
+            fd[k] = (fp - fm) / (2 * h) / (1.0 if k < 3 else 2.0)  # a Voigt shear entry is sigma_ij and sigma_ji
+        assert np.allclose(n, fd, rtol=1e-5, atol=1e-7), (sig, n, fd)
+        # hardening modulus dH/d eps_d
+        de = 1e-7 * eps_d
+        hp = toyoura.simsand_evaluate(sig, e, eps_d + de)["hardening"]
+        hm = toyoura.simsand_evaluate(sig, e, eps_d - de)["hardening"]
+        assert toyoura.simsand_hardening_modulus(sig, e, eps_d) == pytest.approx((hp - hm) / (2 * de), rel=1e-6)
+
+
+@pytest.mark.parametrize("e0", [0.75, 1.05])
+def test_halving_the_increment_changes_the_curves_by_less_than_1_percent(e0):
+    kw = dict(e0=e0, p0=5e3, axial_strain=0.4)
+    # increments below the model's sub-step size (max_substep_strain = 1e-4), so that the
+    # comparison is between two integrations of one scheme, not between sub-step counts
+    a = element.drained_triaxial(increment=5e-5, record_every=10, **kw)
+    b = element.drained_triaxial(increment=2.5e-5, record_every=20, **kw)
+    assert np.allclose(a.eps_a, b.eps_a)
+    assert np.max(np.abs(a.q - b.q)) < 0.01 * float(np.abs(b.q).max())
+    assert np.max(np.abs(a.eps_v - b.eps_v)) < 0.01 * float(np.abs(b.eps_v).max())
+    assert np.max(np.abs(a.e - b.e)) < 0.01 * float(np.abs(b.e - e0).max())
+
+
+def test_random_increments_from_random_admissible_states(toyoura, rng):
+    """100,000 random strain increments (up to 1e-3 per component, any direction, including
+    strong extension that unloads to the apex) from random admissible states: no NaN, and
+    the returned stress satisfies the yield condition q <= H p' (to the tolerance)."""
+    bad = 0
+    for _ in range(100_000):
+        e = rng.uniform(0.6, 1.15)
+        eps_d = rng.uniform(0.0, 0.3)
+        sig = random_stress(rng, p_lo=10.0, p_hi=400e3)
+        pt = toyoura.simsand_evaluate(sig, e, eps_d)
+        if pt["f"] > 0:  # make it admissible: scale the deviator onto the surface
+            p = sig[:3].mean()
+            dev = sig - p * np.array([1, 1, 1, 0, 0, 0])
+            sig = p * np.array([1, 1, 1, 0, 0, 0]) + dev * (0.999 * pt["hardening"] * p / pt["q"])
+        de = rng.uniform(-1e-3, 1e-3, size=6) * rng.choice([1e-3, 1e-2, 0.1, 1.0])
+        stress, state = toyoura.update(-sig, de, [e, eps_d, 0.0, 0.0])
+        stress = np.asarray(stress)
+        if not (np.all(np.isfinite(stress)) and np.all(np.isfinite(state))):
+            bad += 1
+            continue
+        out = toyoura.simsand_evaluate(-stress, state[0], state[1])
+        assert out["f"] <= 1e-8 * max(out["p"], 100.0), (sig, de, out)
+        assert out["p"] >= -1e-9
+        assert 0.3 <= state[0] <= 1.6
+    assert bad == 0
