@@ -30,9 +30,10 @@ test: install
 test-slow: install
 	$(PY) -m pytest -q --runslow -m slow
 
+# the default study end to end: every grid point, collapse.nc, figures, report.html
 study: install
-	mkdir -p results/dp_block
-	$(PY) -m sphsand run studies/scenes/dp_block.yaml --out results/dp_block/run.nc
+	$(VENV)/bin/snakemake --cores $(CORES) --keep-going --configfile studies/$(STUDY).yaml
+	$(VENV)/bin/snakemake --cores 1 --configfile studies/$(STUDY).yaml --report results/$(STUDY)/report.html
 
 bench: install
 	$(PY) benchmarks/bench_engine.py

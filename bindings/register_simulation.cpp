@@ -68,19 +68,23 @@ void register_dim(py::module_& m, const char* name) {
         const auto& l = s.ledger();
         py::dict d;
         d["internal"] = l.internal;
+        d["stress"] = l.stress;
         d["viscous"] = l.viscous;
         d["friction"] = l.friction;
         d["damping"] = l.damping;
         d["wall"] = l.wall;
+        d["contact"] = l.contact;
         return d;
       })
       .def("set_ledger", [](Sim& s, const py::dict& d) {
         EnergyLedger l;
         l.internal = num(d, "internal");
+        l.stress = num(d, "stress");
         l.viscous = num(d, "viscous");
         l.friction = num(d, "friction");
         l.damping = num(d, "damping");
         l.wall = num(d, "wall");
+        l.contact = num(d, "contact");
         s.set_ledger(l);
       })
       .def("clock", [](const Sim& s) {
@@ -167,7 +171,7 @@ void register_dim(py::module_& m, const char* name) {
 }  // namespace
 
 void register_simulation(py::module_& m) {
-  static py::exception<GuardError> guard(m, "GuardError", PyExc_RuntimeError);
+  py::register_exception<GuardError>(m, "GuardError", PyExc_RuntimeError);
   register_dim<2>(m, "Simulation2D");
   register_dim<3>(m, "Simulation3D");
 }

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import math
+from pathlib import Path
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -134,12 +135,15 @@ def _inside(point, lower, upper, tol) -> bool:
 
 def resolve(source) -> ResolvedScene:
     """Scene (path, mapping or loaded config) -> ResolvedScene."""
-    config = load(source)
+    from .config import read_yaml
+
+    raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
+    config = load(raw)
     extras: dict = {}
     if config.get("scene", "custom") != "custom":
         from . import scenes
 
-        config, extras = scenes.expand(config)
+        config, extras = scenes.expand(config, raw)
     dim = int(config["dimension"])
     for key in ("spacing", "bodies"):
         if key not in config:
@@ -215,7 +219,12 @@ def resolve(source) -> ResolvedScene:
     resolved = copy.deepcopy(config)
     resolved["material"] = {**config["material"], "density": material["density"], "parameters": material["parameters"]}
     resolved["gravity"] = gravity
+    if config.get("scene", "custom") != "custom":
+        # the template rebuilds these from the scene: keep the record's scene re-runnable
+        for key in ("bodies", "walls", "domain"):
+            resolved.pop(key, None)
     derived = {
+        "domain": {"lower": lower, "upper": upper},
         "walls": walls,
         "n_particles": int(len(positions)),
         "smoothing_length": numerics["h_over_dx"] * dx,

@@ -75,7 +75,7 @@ def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
     sim.engine.set_damping(float(sim.scene.config["numerics"]["damping"]))
     sim.engine.zero_velocities()
     sim.engine.set_clock(0.0, sim.dt, 0.0, sim.steps)
-    sim.engine.set_ledger({k: 0.0 for k in ("internal", "viscous", "friction", "damping", "wall")})
+    sim.engine.set_ledger({k: 0.0 for k in ("internal", "stress", "viscous", "friction", "damping", "wall", "contact")})
     return {"converged": converged, "duration": elapsed, "kinetic_energy": ke, "damping": damping,
             "tolerance": tol, "steps": sim.steps}
 

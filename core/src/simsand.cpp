@@ -40,83 +40,86 @@ Simsand::Simsand(const SimsandParams& p) : p_(p) {
 
 Simsand::Strength Simsand::strength(Real tan_phi, Real dtan_dp, Real s3) const {
   const Real T = tan_phi;
-  const Real s = T / std::sqrt(1.0 + T * T);
-  const Real ds_dT = std::pow(1.0 + T * T, -1.5);
+  const Real sec2 = 1.0 + T * T;
+  const Real s = T / std::sqrt(sec2);
+  const Real ds_dT = 1.0 / (sec2 * std::sqrt(sec2));
   const Real m0 = 6.0 * s / (3.0 - s);
   const Real dm0_ds = 18.0 / ((3.0 - s) * (3.0 - s));
   const Real c = (3.0 - s) / (3.0 + s);
   const Real dc_ds = -6.0 / ((3.0 + s) * (3.0 + s));
   const Real c4 = c * c * c * c;
   const Real B = 1.0 - s3 + c4 * (1.0 + s3);
-  const Real g = std::pow(2.0 * c4 / B, 0.25);
+  const Real g = std::sqrt(std::sqrt(2.0 * c4 / B));
   const Real dg_dc = g * (1.0 / c - c * c * c * (1.0 + s3) / B);
   const Real dg_ds3 = g * (1.0 - c4) / (4.0 * B);
   const Real dm_ds = dm0_ds * g + m0 * dg_dc * dc_ds;
   return {m0 * g, dm_ds * ds_dT * dtan_dp, m0 * dg_ds3};
 }
 
-SimsandPoint Simsand::evaluate(const Voigt6& sig, Real e, Real eps_d) const {
-  SimsandPoint r{};
+Simsand::Full Simsand::evaluate_full(const Voigt6& sig, Real e, Real eps_d, bool gradients) const {
+  Full out;
+  SimsandPoint& r = out.point;
   r.p = mean(sig);
-  r.q = von_mises(sig);
-  r.s3 = lode_s3(sig);
+  const Voigt6 s = deviator(sig);
+  const Real J2 = 0.5 * contract(s, s);
+  r.q = std::sqrt(3.0 * J2);
+  const Mat3 sm = to_matrix(s);
+  const Real J3 = sm.determinant();
+  r.s3 = 0.0;
+  if (J2 > 1e-300) r.s3 = std::clamp(1.5 * std::sqrt(3.0) * J3 / (J2 * std::sqrt(J2)), -1.0, 1.0);
   const Real pe = std::max(r.p, p_.min_pressure);
   r.eta = r.q / pe;
   const Real pr = pe / p_.atmospheric_pressure;
+  const Real log_pr = std::log(pr);
   r.bulk = p_.bulk_modulus_ref * p_.atmospheric_pressure * (2.97 - e) * (2.97 - e) / (1.0 + e) *
-           std::pow(pr, p_.elastic_exponent);
+           std::exp(p_.elastic_exponent * log_pr);
   r.shear = 3.0 * r.bulk * (1.0 - 2.0 * p_.poisson_ratio) / (2.0 * (1.0 + p_.poisson_ratio));
-  r.e_c = p_.void_ratio_ref - p_.csl_lambda * std::pow(pr, p_.csl_xi);
-  const Real ratio = r.e_c / e;
-  r.m_peak = strength(std::pow(ratio, p_.interlocking_peak) * tan_mu_, 0.0, r.s3).m;
-  r.m_pt = strength(std::pow(ratio, -p_.interlocking_pt) * tan_mu_, 0.0, r.s3).m;
-  r.hardening = r.m_peak * eps_d / (p_.hardening_constant + eps_d);
+  const Real pr_xi = std::exp(p_.csl_xi * log_pr);
+  r.e_c = p_.void_ratio_ref - p_.csl_lambda * pr_xi;
+  const Real log_ratio = std::log(r.e_c / e);
+  const Real tan_p = std::exp(p_.interlocking_peak * log_ratio) * tan_mu_;
+  const Real tan_pt = std::exp(-p_.interlocking_pt * log_ratio) * tan_mu_;
+  const Real dec_dp = (r.p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / pe : 0.0;
+  const Real dtan_dp = p_.interlocking_peak * tan_p / r.e_c * dec_dp;
+  const Strength mp = strength(tan_p, dtan_dp, r.s3);
+  r.m_peak = mp.m;
+  r.m_pt = strength(tan_pt, 0.0, r.s3).m;
+  const Real k = p_.hardening_constant + eps_d;
+  const Real chi = eps_d / k;
+  r.hardening = r.m_peak * chi;
   r.f = r.q - r.hardening * r.p;
-  return r;
+  out.hardening_modulus = r.m_peak * p_.hardening_constant / (k * k);
+  if (!gradients) return out;
+  const Voigt6 I = identity_voigt();
+  out.flow = p_.dilatancy_constant * (r.m_pt - r.eta) * I / 3.0;
+  out.gradient = -chi * r.m_peak * I / 3.0 - r.p * chi * mp.dm_dp * I / 3.0;
+  if (r.q > 1e-12 * pe) {
+    out.flow += 1.5 * s / r.q;
+    out.gradient += 1.5 * s / r.q;
+    if (std::abs(r.s3) < 1.0) {
+      const Voigt6 t = deviator(to_voigt(sm * sm));
+      const Real j2_15 = J2 * std::sqrt(J2);
+      const Voigt6 ds3 = 1.5 * std::sqrt(3.0) * (t / j2_15 - 1.5 * J3 / (j2_15 * J2) * s);
+      out.gradient -= r.p * chi * mp.dm_ds3 * ds3;
+    }
+  }
+  return out;
+}
+
+SimsandPoint Simsand::evaluate(const Voigt6& sig, Real e, Real eps_d) const {
+  return evaluate_full(sig, e, eps_d, false).point;
 }
 
 Voigt6 Simsand::yield_gradient(const Voigt6& sig, Real e, Real eps_d) const {
-  const Real p = mean(sig);
-  const Voigt6 s = deviator(sig);
-  const Real q = von_mises(sig);
-  const Real s3 = lode_s3(sig);
-  const Real pe = std::max(p, p_.min_pressure);
-  const Real pr = pe / p_.atmospheric_pressure;
-  const Real ec = p_.void_ratio_ref - p_.csl_lambda * std::pow(pr, p_.csl_xi);
-  const Real dec_dp = (p > p_.min_pressure)
-                          ? -p_.csl_lambda * p_.csl_xi * std::pow(pr, p_.csl_xi - 1.0) /
-                                p_.atmospheric_pressure
-                          : 0.0;
-  const Real tan_p = std::pow(ec / e, p_.interlocking_peak) * tan_mu_;
-  const Real dtan_dp = p_.interlocking_peak * tan_p / ec * dec_dp;
-  const Strength mp = strength(tan_p, dtan_dp, s3);
-  const Real chi = eps_d / (p_.hardening_constant + eps_d);
-  const Voigt6 I = identity_voigt();
-  Voigt6 n = -chi * mp.m * I / 3.0 - p * chi * mp.dm_dp * I / 3.0;
-  if (q > 1e-12 * pe) {
-    n += 1.5 * s / q;
-    const Real J2 = q * q / 3.0;
-    const Mat3 sm = to_matrix(s);
-    const Voigt6 t = deviator(to_voigt(sm * sm));
-    const Real J3 = sm.determinant();
-    const Voigt6 ds3 =
-        1.5 * std::sqrt(3.0) * (t * std::pow(J2, -1.5) - 1.5 * J3 * std::pow(J2, -2.5) * s);
-    if (std::abs(s3) < 1.0) n -= p * chi * mp.dm_ds3 * ds3;
-  }
-  return n;
+  return evaluate_full(sig, e, eps_d, true).gradient;
 }
 
 Voigt6 Simsand::flow_direction(const Voigt6& sig, Real e) const {
-  const SimsandPoint r = evaluate(sig, e, 0.0);
-  Voigt6 m = p_.dilatancy_constant * (r.m_pt - r.eta) * identity_voigt() / 3.0;
-  if (r.q > 1e-12 * std::max(r.p, p_.min_pressure)) m += 1.5 * deviator(sig) / r.q;
-  return m;
+  return evaluate_full(sig, e, 0.0, true).flow;
 }
 
 Real Simsand::hardening_modulus(const Voigt6& sig, Real e, Real eps_d) const {
-  const SimsandPoint r = evaluate(sig, e, eps_d);
-  const Real k = p_.hardening_constant + eps_d;
-  return r.m_peak * p_.hardening_constant / (k * k);
+  return evaluate_full(sig, e, eps_d, false).hardening_modulus;
 }
 
 bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
@@ -140,16 +143,15 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
   sig = trial;
   const Real eps_d0 = eps_d;
   for (int it = 0; it < p_.max_iterations; ++it) {
-    const SimsandPoint r = evaluate(sig, e_new, eps_d);
+    const Full full = evaluate_full(sig, e_new, eps_d, true);
+    const SimsandPoint& r = full.point;
     if (r.f <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) {
       e = e_new;
       if (it > 0) return backward_euler(sig, trial, e_new, eps_d0, eps_d, K, G);
       return true;
     }
-    const Voigt6 n = yield_gradient(sig, e_new, eps_d);
-    const Voigt6 m = flow_direction(sig, e_new);
-    const Voigt6 Dm = 2.0 * G * deviator(m) + K * trace(m) * I;
-    const Real denom = contract(n, Dm) + r.p * hardening_modulus(sig, e_new, eps_d);
+    const Voigt6 Dm = 2.0 * G * deviator(full.flow) + K * trace(full.flow) * I;
+    const Real denom = contract(full.gradient, Dm) + r.p * full.hardening_modulus;
     if (!(denom > 0.0)) return false;
     const Real dl = r.f / denom;
     sig -= dl * Dm;
@@ -171,17 +173,19 @@ bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_
   // on m started from the cutting-plane result, with a scalar Newton solve for dlambda.
   const Voigt6 I = identity_voigt();
   Real dlambda = eps_d - eps_d0;
+  Voigt6 m = evaluate_full(sig, e, eps_d, true).flow;
   for (int outer = 0; outer < 20; ++outer) {
-    const Voigt6 m = flow_direction(sig, e);
     const Voigt6 Dm = 2.0 * G * deviator(m) + K * trace(m) * I;
     Voigt6 s_new = sig;
-    for (int it = 0; it < p_.max_iterations; ++it) {
+    Full full;
+    for (int it = 0;; ++it) {
       s_new = trial - dlambda * Dm;
       if (mean(s_new) <= p_.tension_cutoff) return false;
-      const SimsandPoint r = evaluate(s_new, e, eps_d0 + dlambda);
+      full = evaluate_full(s_new, e, eps_d0 + dlambda, true);
+      const SimsandPoint& r = full.point;
       if (std::abs(r.f) <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) break;
-      const Voigt6 n = yield_gradient(s_new, e, eps_d0 + dlambda);
-      const Real slope = contract(n, Dm) + r.p * hardening_modulus(s_new, e, eps_d0 + dlambda);
+      if (it + 1 >= p_.max_iterations) return false;
+      const Real slope = contract(full.gradient, Dm) + r.p * full.hardening_modulus;
       if (!(slope > 0)) return false;
       dlambda += r.f / slope;
       if (!(dlambda >= 0)) return false;
@@ -189,10 +193,9 @@ bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_
     const Real change = (s_new - sig).cwiseAbs().maxCoeff();
     sig = s_new;
     eps_d = eps_d0 + dlambda;
-    if (change <= 1e-10 * std::max(std::abs(mean(sig)), p_.min_pressure)) {
-      const SimsandPoint r = evaluate(sig, e, eps_d);
-      return r.f <= p_.yield_tolerance * std::max(r.p, p_.min_pressure);
-    }
+    // converged: the stress no longer changes, and it lies on the yield surface (last check)
+    if (change <= 1e-10 * std::max(std::abs(mean(sig)), p_.min_pressure)) return true;
+    m = full.flow;  // the flow direction at the new end point, already evaluated
   }
   return false;
 }

@@ -52,6 +52,8 @@ Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
         throw std::invalid_argument("material particle outside the domain");
   active_.assign(n_total, 1);
   wall_velocity_.assign(s.walls.size(), Vec<D>::Zero());
+  power_stress_.setZero(n_soil);
+  contact_loss_.setZero(n_soil);
   power_viscous_.setZero(n_soil);
   power_friction_.setZero(n_soil);
   power_damping_.setZero(n_soil);
@@ -199,18 +201,19 @@ void Simulation<D>::compute_forces() {
   // (symmetrised, (C_i + C_j)/2), it conserves momentum and is consistent in the interior, but
   // it made free-surface particles unstable in the geostatic column (stress checkerboard of
   // +-50 rho g H at the top layer), so the force loop keeps the plain kernel gradient.
-  if (as) force_loop<true, false>();
-  else force_loop<false, false>();
+  if (as) force_loop<true>();
+  else force_loop<false>();
 }
 
 template <int D>
-template <bool ArtificialStress, bool Corrected>
+template <bool ArtificialStress>
 void Simulation<D>::force_loop() {
   const Numerics& nm = spec_.numerics;
   const Real h = h_, eta2 = 0.01 * h_ * h_;
   const Real inv_wdx = 1.0 / w_dx_;
   const std::size_t n_walls = spec_.walls.size();
   const Real dt = dt_;
+  const Real kick = 0.5 * (dt_previous_ + dt_);
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
     const Real rho_i = p_.density[i];
@@ -221,14 +224,9 @@ void Simulation<D>::force_loop() {
     Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero();
     std::array<Vec<D>, kMaxWalls> a_wall;
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
-    using RowMat = Eigen::Matrix<Real, D, D, Eigen::RowMajor>;
-    MatD<D> Ci = MatD<D>::Identity();
-    if constexpr (Corrected) Ci = Eigen::Map<const RowMat>(correction_.data() + D * D * i);
     for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
       const std::int32_t j = pairs_.j[k];
-      Vec<D> grad = pairs_.grad[k];
-      if constexpr (Corrected)
-        grad = 0.5 * (Ci + Eigen::Map<const RowMat>(correction_.data() + D * D * j)) * grad;
+      const Vec<D>& grad = pairs_.grad[k];
       const Vec<D>& dx = pairs_.dx[k];
       const Real rho_j = p_.density[j];
       MatD<D> term = si + to_matrix(p_.sigma(j)).template topLeftCorner<D, D>() / (rho_j * rho_j);
@@ -274,11 +272,14 @@ void Simulation<D>::force_loop() {
     const Vec<D> a_damp = -nm.damping * vi;
     a += a_from_walls + a_fric + a_damp;
     p_.acceleration.row(i) = a.transpose();
+    // powers with the mean velocity over the kick, (v^{n-1/2} + v^{n+1/2}) / 2
+    const Vec<D> v_mean = vi + 0.5 * kick * a;
     const Real m = p_.mass[i];
-    power_viscous_[i] = m * vi.dot(a_visc);
-    power_friction_[i] = m * vi.dot(a_fric);
-    power_damping_[i] = m * vi.dot(a_damp);
-    power_wall_[i] = m * vi.dot(a_from_walls);
+    power_stress_[i] = m * v_mean.dot(a_soil);
+    power_viscous_[i] = m * v_mean.dot(a_visc);
+    power_friction_[i] = m * v_mean.dot(a_fric);
+    power_damping_[i] = m * v_mean.dot(a_damp);
+    power_wall_[i] = m * v_mean.dot(a_from_walls);
   });
 }
 
@@ -318,8 +319,36 @@ void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
 template <int D>
 void Simulation<D>::drift() {
   const Real dt = dt_;
+  const Real d_min = 0.25 * spec_.spacing;
+  const std::size_t n_walls = spec_.walls.size();
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    contact_loss_[i] = 0.0;
     p_.position.row(i) += dt * p_.velocity.row(i);
+    // rigid contact: a material particle never passes a wall plane. The dummy particles push
+    // only as hard as the (interpolated) material stress, which is zero for a loose particle
+    // at p' = 0, so this constraint is the backstop: a particle closer than dx/4 to an active
+    // wall is put back at dx/4 and loses its velocity into the wall (inelastic contact).
+    for (std::size_t w = 0; w < n_walls; ++w) {
+      const WallSpec<D>& wall = spec_.walls[w];
+      if (!wall.active_at(time_)) continue;
+      const Vec<D> rel = p_.x(i) - wall.point_at(time_ + dt);
+      const Real d = rel.dot(wall.normal);
+      if (d >= d_min || d < -wall.layers * spec_.spacing) continue;
+      const auto t = wall_tangents<D>(wall.normal);
+      bool inside = true;
+      for (int a = 0; a < D - 1; ++a) {
+        const Real s = rel.dot(t.col(a));
+        inside = inside && s >= wall.lower[a] - spec_.spacing && s <= wall.upper[a] + spec_.spacing;
+      }
+      if (!inside) continue;
+      p_.position.row(i) += ((d_min - d) * wall.normal).transpose();
+      Vec<D> v = p_.v(i);
+      const Real vn = (v - wall_velocity_[w]).dot(wall.normal);
+      if (vn < 0) {
+        p_.velocity.row(i) = (v - vn * wall.normal).transpose();
+        contact_loss_[i] += 0.5 * p_.mass[i] * (v.squaredNorm() - p_.velocity.row(i).squaredNorm());
+      }
+    }
   });
   for_each_particle(p_.n_soil, p_.n_total, [&](std::ptrdiff_t i) {
     p_.position.row(i) += dt * wall_velocity_[p_.wall[i]].transpose();
@@ -341,7 +370,8 @@ void Simulation<D>::check_guards() const {
         if (p_.position(i, d) < lo[d] || p_.position(i, d) > hi[d]) what = "position left the domain";
     if (what) {
       std::ostringstream msg;
-      msg << "step " << steps_ << ", t = " << time_ << " s: particle " << p_.id[i] << " " << what;
+      msg << "step " << steps_ << ", t = " << time_ << " s: particle " << p_.id[i] << " " << what
+          << " (x = " << p_.position.row(i) << ", v = " << p_.velocity.row(i) << ")";
       throw GuardError(msg.str());
     }
   }
@@ -376,11 +406,12 @@ void Simulation<D>::step() {
   fill_walls(true);
   compute_velocity_gradient(grad_v_);
   // stress power with sigma^n and D^{n+1/2}, before the stress is updated
-  Real internal = 0, viscous = 0, friction = 0, damping = 0, wall = 0;
+  Real internal = 0, stress = 0, viscous = 0, friction = 0, damping = 0, wall = 0;
   for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) {
     const MatD<D> Li = Eigen::Map<const MatD<D>>(grad_v_.data() + D * D * i).transpose();
     const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>();
     internal += p_.mass[i] / p_.density[i] * (s.cwiseProduct(0.5 * (Li + Li.transpose()))).sum();
+    stress -= power_stress_[i];
     viscous -= power_viscous_[i];
     friction -= power_friction_[i];
     damping -= power_damping_[i];
@@ -389,10 +420,12 @@ void Simulation<D>::step() {
   update_density_and_stress(grad_v_);
   drift();
   ledger_.internal += dt_ * internal;
-  ledger_.viscous += dt_ * viscous;
-  ledger_.friction += dt_ * friction;
-  ledger_.damping += dt_ * damping;
-  ledger_.wall += dt_ * wall;
+  ledger_.stress += kick * stress;
+  ledger_.viscous += kick * viscous;
+  ledger_.friction += kick * friction;
+  ledger_.damping += kick * damping;
+  ledger_.wall += kick * wall;
+  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) ledger_.contact += contact_loss_[i];
   time_ += dt_;
   ++steps_;
   check_guards();

@@ -10,9 +10,8 @@
 // Velocity gradient: L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij.
 // Kernel-gradient correction (Bonet & Lok 1999), optional: C_i = M_i^{-1} with
 // M_i = sum_j (m_j/rho_j) grad_i W_ij (x) (x_j - x_i); then L_i uses C_i grad_i W_ij (exact for
-// linear fields) and the momentum equation uses the symmetrised G_ij = (C_i + C_j)/2 grad_i W_ij,
-// which keeps the pair forces antisymmetric (linear momentum still conserved to round-off) and
-// makes the stress divergence first-order consistent in the interior.
+// linear fields); the momentum equation keeps the plain kernel gradient (simulation.cpp,
+// compute_forces, says why).
 #pragma once
 
 #include <functional>
@@ -35,12 +34,21 @@ class GuardError : public std::runtime_error {
 };
 
 /// Time integrals of the power of each force group on the material (J, per metre in 2D).
+/// The work of each force group is integrated with the leapfrog's own velocities (the mean of
+/// v^{n-1/2} and v^{n+1/2} over the kick interval), so that
+///   KE + PE + stress + viscous + friction + damping + contact - wall = KE_0 + PE_0
+/// holds up to round-off: the energy budget closes by construction of the scheme, and its
+/// residual measures the integrator. `internal` is the constitutive side, sum V sigma:D dt;
+/// its difference from `stress` measures how far the discrete velocity gradient and the
+/// momentum equation are from exact energy duality (walls, kernel correction, m_j/rho_j).
 struct EnergyLedger {
   Real internal = 0;   ///< integral of sum V sigma:D dt (stress power: stored + plastic)
+  Real stress = 0;     ///< work done against the material-material stress forces
   Real viscous = 0;    ///< dissipated by artificial viscosity
   Real friction = 0;   ///< dissipated by wall friction
   Real damping = 0;    ///< removed by viscous damping
   Real wall = 0;       ///< work done on the material by wall pressure forces
+  Real contact = 0;    ///< kinetic energy removed by the rigid wall-contact constraint
 };
 
 template <int D>
@@ -87,7 +95,7 @@ class Simulation {
   void build_neighbours();
   void fill_walls(bool velocity_only);
   void compute_forces();
-  template <bool ArtificialStress, bool Corrected>
+  template <bool ArtificialStress>
   void force_loop();
   void compute_artificial_stress();
   void compute_corrections();
@@ -107,7 +115,8 @@ class Simulation {
   RowBlock<6> artificial_;             ///< R_i, Voigt (only when enabled)
   RowBlock<D * D> grad_v_;
   RowBlock<D * D> correction_;         ///< C_i = M_i^{-1} (Bonet & Lok), row-major, when enabled
-  Column power_viscous_, power_friction_, power_damping_, power_wall_;
+  Column contact_loss_;                ///< per particle, this step (drift)
+  Column power_stress_, power_viscous_, power_friction_, power_damping_, power_wall_;
   Real h_ = 0, w_dx_ = 0;
   Real time_ = 0, dt_ = 0, dt_previous_ = 0;
   long steps_ = 0;

@@ -22,6 +22,7 @@
 // removal_time (its dummies are then inactive): that is the gate.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -54,6 +55,11 @@ struct WallSpec {
     return (t >= motion_start && t < motion_end) ? velocity : Vec<D>::Zero();
   }
   bool active_at(Real t) const { return t < removal_time; }
+  /// Position of the reference point at time t (it moves with the prescribed velocity).
+  Vec<D> point_at(Real t) const {
+    const Real moved = std::max(0.0, std::min(t, motion_end) - motion_start);
+    return point + moved * velocity;
+  }
 };
 
 /// Orthonormal tangents of a unit normal (D - 1 of them), in a fixed, documented choice:

@@ -80,8 +80,15 @@ class Simsand final : public ModelBase<Simsand> {
 
  private:
   struct Strength { Real m, dm_dp, dm_ds3; };
+  struct Full {
+    SimsandPoint point;
+    Voigt6 gradient = Voigt6::Zero();  ///< df/dsigma'
+    Voigt6 flow = Voigt6::Zero();      ///< dg/dsigma'
+    Real hardening_modulus = 0;        ///< dH/d eps_d
+  };
+  /// Everything of one state in one pass (the invariants and the pow/exp calls once).
+  Full evaluate_full(const Voigt6& sigma_eff, Real void_ratio, Real eps_d, bool gradients) const;
   Strength strength(Real tan_phi, Real dtan_dp, Real s3) const;
-  Real tan_peak(Real e, Real ec) const;
   /// One sub-step; returns false when the cutting plane did not converge.
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
   bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,

@@ -1,0 +1,29 @@
+# sphsand study pipeline. Select a study with --configfile studies/<name>.yaml (make study
+# STUDY=<name>); the default is studies/quick.yaml.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+if not config:  # no --configfile: the default study (a default configfile would leak its keys)
+
+    configfile: "studies/quick.yaml"
+
+
+validate(config, "workflow/schemas/study.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/combine.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        f"{RESULTS}/collapse.nc",
+        f"{RESULTS}/figures/fig11_final_runout_height.png",
+        f"{RESULTS}/figures/fig13_14_time_series.png",
+        f"{RESULTS}/figures/fig12_final_deposits.png",
+        f"{RESULTS}/figures/fig10_plastic_strain.png",
+        f"{RESULTS}/lube_deviation.csv",

@@ -1,0 +1,100 @@
+"""The paper's study figures from the data: Figs. 10-14 of Yin et al. (2018).
+
+Each function takes the input files of its Snakemake rule and the output PNG path.
+"""
+
+from __future__ import annotations
+
+import json
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from sphsand import io
+from sphsand.plotting import free_surface
+from sphsand.scenes import lube_height, lube_runout
+
+
+def _grid(paths):
+    runs = [io.open_record(p) for p in paths]
+    return runs, sorted({float(r.aspect_ratio.values[0]) for r in runs}), sorted({float(r.e0.values[0]) for r in runs})
+
+
+def fig11(paths, out):
+    ds = io.open_record(paths[0])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    a_fine = np.linspace(0.3, max(10.0, float(ds.aspect_ratio.max())), 200)
+    for e0 in ds.e0.values:
+        p = ds.sel(e0=e0)
+        axes[0].plot(ds.aspect_ratio, p.runout_final, "o-", label=f"e0 = {e0:g}")
+        axes[1].plot(ds.aspect_ratio, p.height_final, "o-", label=f"e0 = {e0:g}")
+    axes[0].plot(a_fine, [lube_runout(a) for a in a_fine], "k--", label="Lube et al. (2005)")
+    axes[1].plot(a_fine, [lube_height(a) for a in a_fine], "k--", label="Lube et al. (2005)")
+    axes[0].set(xlabel="aspect ratio a", ylabel="(d - di)/di", title="(a) final runout")
+    axes[1].set(xlabel="aspect ratio a", ylabel="h/di", title="(b) final height")
+    for ax in axes:
+        ax.legend(frameon=False)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def fig13_14(paths, out):
+    ds = io.open_record(paths[0])
+    shown = [a for a in (0.5, 1.5, 7.0) if a in ds.aspect_ratio.values] or list(ds.aspect_ratio.values[:3])
+    fig, axes = plt.subplots(2, len(shown), figsize=(4.2 * len(shown), 6.5), squeeze=False)
+    for k, a in enumerate(shown):
+        for e0 in ds.e0.values:
+            p = ds.sel(aspect_ratio=a, e0=e0)
+            axes[0, k].plot(ds.t, p.runout, label=f"e0 = {e0:g}")
+            axes[1, k].plot(ds.t, p.height, label=f"e0 = {e0:g}")
+        axes[0, k].set(title=f"a = {a:g}", xlabel="t/tc", ylabel="(d - di)/di")
+        axes[1, k].set(xlabel="t/tc", ylabel="h/di")
+        for ax in axes[:, k]:
+            ax.grid(alpha=0.3)
+            ax.legend(frameon=False, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def fig12(paths, out):
+    runs, a_vals, e_vals = _grid(paths)
+    fig, axes = plt.subplots(len(a_vals), 1, figsize=(9, 2.0 * len(a_vals)), squeeze=False)
+    for r in runs:
+        a, e0 = float(r.aspect_ratio.values[0]), float(r.e0.values[0])
+        ax = axes[a_vals.index(a), 0]
+        if "position" not in r:
+            continue
+        pos = r.position.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        di = json.loads(r.attrs["scene"]).get("column", {}).get("base_length", 0.1)
+        xs, zs = free_surface(pos[:, 0], pos[:, -1], json.loads(r.attrs["scene"])["spacing"])
+        ax.plot(xs / di, zs / di, label=f"e0 = {e0:g}")
+        ax.set(title=f"a = {a:g}", ylabel="z/di")
+        ax.legend(frameon=False, fontsize=8)
+    axes[-1, 0].set_xlabel("x/di")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def fig10(paths, out):
+    runs, a_vals, e_vals = _grid(paths)
+    e_show = min(e_vals, key=lambda e: abs(e - 0.95))
+    fig, axes = plt.subplots(len(a_vals), 1, figsize=(9, 2.2 * len(a_vals)), squeeze=False)
+    for r in runs:
+        a, e0 = float(r.aspect_ratio.values[0]), float(r.e0.values[0])
+        if e0 != e_show or "position" not in r:
+            continue
+        ax = axes[a_vals.index(a), 0]
+        pos = r.position.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        eps = 100 * r.deviatoric_plastic_strain.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        sc = ax.scatter(pos[:, 0], pos[:, -1], c=eps, s=3, cmap="magma", vmin=0, vmax=np.percentile(eps, 95))
+        ax.set_aspect("equal")
+        ax.set(title=f"a = {a:g}, e0 = {e_show:g}", ylabel="z (m)")
+        fig.colorbar(sc, ax=ax, label="eps_d^p (%)", shrink=0.8)
+    axes[-1, 0].set_xlabel("x (m)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,40 @@
+"""The Lube et al. (2005, Phys. Rev. E 72:041301) collapse laws with their stated ranges, and
+the deviation of a study from them.
+
+runout (d - di)/di = 1.2 a for a < 1.8 and 1.9 a^(2/3) for a > 2.8 (transition in between);
+height h/di = a for a < 1.15 (summit undisturbed) and a^(2/5) above.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from sphsand.scenes import lube_height, lube_runout
+
+RUNOUT_RANGES = {"linear": (0.0, 1.8), "transition": (1.8, 2.8), "power": (2.8, np.inf)}
+HEIGHT_RANGES = {"linear": (0.0, 1.15), "power": (1.15, np.inf)}
+
+
+def regime(a: float, ranges: dict) -> str:
+    return next(k for k, (lo, hi) in ranges.items() if lo <= a < hi)
+
+
+def deviation_table(ds) -> pd.DataFrame:
+    rows = []
+    for a in ds.aspect_ratio.values:
+        for e0 in ds.e0.values:
+            p = ds.sel(aspect_ratio=a, e0=e0)
+            r, h = float(p.runout_final), float(p.height_final)
+            rows.append({
+                "aspect_ratio": float(a), "e0": float(e0),
+                "runout": r, "runout_lube": lube_runout(float(a)),
+                "runout_deviation": r / lube_runout(float(a)) - 1.0,
+                "runout_regime": regime(float(a), RUNOUT_RANGES),
+                "height": h, "height_lube": lube_height(float(a)),
+                "height_deviation": h / lube_height(float(a)) - 1.0,
+                "height_regime": regime(float(a), HEIGHT_RANGES),
+                "stop_reason": str(p.stop_reason.values),
+                "spacing_m": float(p.spacing), "particles": int(p.particles), "wall_time_s": float(p.wall_time),
+            })
+    return pd.DataFrame(rows)

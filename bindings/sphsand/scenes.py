@@ -1,0 +1,196 @@
+"""The paper's experiments as scene templates, expanded into bodies, walls and stages.
+
+column (Yin et al. 2018, Figs. 7-14; Lube et al. 2005): basal length di, height hi = a di,
+  against a fixed back wall at x = 0 on a rough base z = 0, held by a gate at x = di. 2D plane
+  strain by default; `dimension: 3` gives the paper's slab of thickness `slab_thickness` between
+  two free-slip symmetry planes. Vertical axis: the last coordinate.
+channel (Yin et al. 2018, Figs. 2-6; Bui et al. 2008): a block length x height between a fixed
+  left wall and a right wall that moves away horizontally at `wall_speed` from the release.
+Walls: Coulomb friction mu = tan(phi_c / 2) (0.28 for Toyoura sand, as in the paper) unless
+  overridden. Initial stress: the geostatic K0 state, sigma_v = -rho g (hi - z),
+  sigma_h = sigma_out-of-plane = K0 sigma_v with Jaky's K0 = 1 - sin(phi_c), followed by the
+  damped geostatic stage of the runner (stresses and model state kept, velocities zeroed).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+
+from . import materials
+from .config import ConfigError, fill_defaults, scene_schema
+
+
+def lube_runout(a: float) -> float:
+    """Lube et al. (2005): (d - di)/di = 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8), linear between."""
+    if a <= 1.8:
+        return 1.2 * a
+    if a >= 2.8:
+        return 1.9 * a ** (2 / 3)
+    lo, hi = 1.2 * 1.8, 1.9 * 2.8 ** (2 / 3)
+    return lo + (hi - lo) * (a - 1.8) / 1.0
+
+
+def lube_height(a: float) -> float:
+    """Lube et al. (2005): h/di = a (a < 1.15), a^(2/5) (a > 1.15)."""
+    return a if a <= 1.15 else a ** 0.4
+
+
+def _friction_default(config: dict) -> float:
+    from .resolve import resolve_material
+
+    mat = resolve_material(config)
+    phi = materials.critical_friction_angle({"name": mat["name"], "parameters": mat["parameters"]})
+    return math.tan(math.radians(phi) / 2) if phi > 0 else 0.0
+
+
+def _k0(config: dict) -> float:
+    from .resolve import resolve_material
+
+    mat = resolve_material(config)
+    phi = materials.critical_friction_angle({"name": mat["name"], "parameters": mat["parameters"]})
+    if phi > 0:
+        return 1.0 - math.sin(math.radians(phi))
+    nu = mat["parameters"]["poisson_ratio"]
+    return nu / (1 - nu)
+
+
+def _wall(name, normal, a, b, friction, role="fixed", **kw):
+    w = {"name": name, "normal": normal, "span": [a, b], "condition": "coulomb", "friction": friction,
+         "role": role, **kw}
+    return fill_defaults(w, scene_schema(), scene_schema()["$defs"]["wall"])
+
+
+def _geostatic_stress(positions: np.ndarray, hi: float, rho: float, g: float, k0: float) -> np.ndarray:
+    depth = hi - positions[:, -1]
+    sv = -rho * g * depth
+    stress = np.zeros((len(positions), 6))
+    stress[:, :] = 0.0
+    dim = positions.shape[1]
+    vertical = dim - 1
+    for d in range(3):
+        stress[:, d] = k0 * sv
+    stress[:, vertical] = sv
+    return stress
+
+
+def _run_defaults(config: dict, raw: dict, tc: float) -> None:
+    run = config["run"]
+    given = raw.get("run", {})
+    schema = scene_schema()["$defs"]["run"]["properties"]
+    if "t_end" not in given:
+        run["t_end"] = 8.0 * tc
+    if "output_interval" not in given:
+        run["output_interval"] = 0.05 * tc
+    if "geostatic" not in given:
+        run["geostatic"] = fill_defaults({}, scene_schema(), schema["geostatic"])
+    if "rest" not in given:
+        run["rest"] = fill_defaults({"hold_time": 0.25 * tc}, scene_schema(), schema["rest"])
+
+
+def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
+    """Column or channel template -> (config with bodies, walls and domain; extras)."""
+    raw = raw if raw is not None else config
+    config = copy.deepcopy(config)
+    kind = config["scene"]
+    for key in ("bodies", "walls", "domain"):
+        if key in raw:
+            raise ConfigError(f"scene: {key} cannot be given with scene = {kind!r} (the template builds it); "
+                              "allowed: use scene = 'custom' to give bodies, walls and domain")
+    if "spacing" not in config:
+        raise ConfigError(f"scene: spacing is missing; scene = {kind!r} needs the particle spacing (m)")
+    dim = int(config["dimension"])
+    dx = float(config["spacing"])
+    g = 9.81
+    config["gravity"] = config.get("gravity", [0.0] * (dim - 1) + [-g])
+    g = float(np.linalg.norm(config["gravity"]))
+    mu_default = _friction_default(config)
+    if kind == "column":
+        if "channel" in raw:
+            raise ConfigError("scene: channel block given with scene = 'column'; allowed: column")
+        col = fill_defaults(config.get("column", {}), scene_schema(), scene_schema()["$defs"]["column"])
+        config["column"] = col
+        a, di = float(col["aspect_ratio"]), float(col["base_length"])
+        hi = a * di
+        length, height = di, hi
+        room = col.get("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
+        mu_base = col.get("base_friction", mu_default)
+        mu_wall = col.get("wall_friction", mu_default)
+        gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
+    else:
+        if "column" in raw:
+            raise ConfigError("scene: column block given with scene = 'channel'; allowed: channel")
+        ch = fill_defaults(config.get("channel", {}), scene_schema(), scene_schema()["$defs"]["channel"])
+        config["channel"] = ch
+        length, height = float(ch["length"]), float(ch["height"])
+        di, hi = length, height
+        room = float(ch["runout_room"])
+        mu_base = ch.get("base_friction", mu_default)
+        mu_wall = ch.get("wall_friction", mu_default)
+    if length < 4 * dx or height < 4 * dx:
+        raise ConfigError(
+            f"scene: spacing = {dx} leaves fewer than 4 particles across the {kind} "
+            f"({length} x {height} m); allowed: spacing <= {min(length, height) / 4:.4g}"
+        )
+    thickness = float(config.get("column", {}).get("slab_thickness", 0.05)) if dim == 3 else 0.0
+    layers = 3
+    margin = layers * dx
+    x_end = length * (1.0 + room)
+    top = height * 1.5 + margin
+    lower2, upper2 = [-margin - dx, -margin - dx], [x_end + margin, top + 0.5 * height]
+    if dim == 2:
+        corner = lambda x, z: [x, z]  # noqa: E731
+        body = {"box": {"lower": [0.0, 0.0], "upper": [length, height]}}
+        domain = {"lower": lower2, "upper": upper2}
+    else:
+        corner = None
+        body = {"box": {"lower": [0.0, 0.0, 0.0], "upper": [length, thickness, height]}}
+        domain = {"lower": [lower2[0], -margin - dx, lower2[1]], "upper": [upper2[0], thickness + margin + dx, upper2[1]]}
+
+    def span(x0, z0, x1, z1):
+        if dim == 2:
+            return corner(x0, z0), corner(x1, z1)
+        return [x0, -margin, z0], [x1, thickness + margin, z1]
+
+    def normal(nx, nz):
+        return [nx, nz] if dim == 2 else [nx, 0.0, nz]
+
+    walls = [
+        _wall("base", normal(0, 1), *span(-margin, 0.0, x_end, 0.0), mu_base),
+        _wall("back", normal(1, 0), *span(0.0, 0.0, 0.0, top), mu_wall),
+    ]
+    if kind == "column":
+        gate_kw = {}
+        if gate["mode"] == "remove":
+            gate_kw["removal_time"] = 0.0
+        elif gate["mode"] == "lift":
+            gate_kw.update(velocity=normal(0.0, gate["speed"]), removal_time=(height + margin) / gate["speed"])
+        else:
+            gate_kw.update(velocity=normal(gate["speed"], 0.0), removal_time=x_end / gate["speed"])
+        walls.append(_wall("gate", normal(-1, 0), *span(length, 0.0, length, top), mu_wall, role="gate", **gate_kw))
+    else:
+        walls.append(_wall("moving_wall", normal(-1, 0), *span(length, 0.0, length, top), mu_wall, role="gate",
+                           velocity=normal(float(config["channel"]["wall_speed"]), 0.0),
+                           removal_time=(x_end - length) / float(config["channel"]["wall_speed"])))
+    if dim == 3:
+        for name, y, ny in (("symmetry_front", 0.0, 1.0), ("symmetry_back", thickness, -1.0)):
+            walls.append(fill_defaults({"name": name, "normal": [0.0, ny, 0.0], "condition": "free_slip",
+                                        "span": [[-margin, y, -margin], [x_end, y, top]]},
+                                       scene_schema(), scene_schema()["$defs"]["wall"]))
+    config["bodies"] = [body]
+    config["walls"] = walls
+    config["domain"] = domain
+    tc = math.sqrt(hi / g) if g > 0 else 1.0
+    _run_defaults(config, raw, tc)
+
+    from .resolve import _lattice, resolve_material
+
+    mat = resolve_material(config)
+    box = body["box"]
+    positions = _lattice(box["lower"], box["upper"], dx, "the column")
+    stresses = _geostatic_stress(positions, height, mat["density"], g, _k0(config))
+    extras = {"geometry": {"back_x": 0.0, "base_z": 0.0, "di": di, "hi": hi, "kind": kind},
+              "stresses": stresses}
+    return config, extras

@@ -1,0 +1,13 @@
+# The paper's grid (Yin et al. 2018, Table 3 and Figs. 11-14) at its 2 mm spacing, 2D plane strain.
+name: paper
+description: "Yin et al. (2018): a in {0.5, 1, 1.5, 3, 7, 9} x e0 in {0.75, 0.85, 0.95, 1.05}, dx = 2 mm"
+scene:
+  scene: column
+  spacing: 0.002
+  material: {model: simsand, set: toyoura}
+grid:
+  aspect_ratio: [0.5, 1.0, 1.5, 3.0, 7.0, 9.0]
+  e0: [0.75, 0.85, 0.95, 1.05]
+threads: 2
+mem_mb: 8000
+runtime: 1440

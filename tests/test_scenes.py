@@ -1,0 +1,153 @@
+"""The paper's collapse scenes end to end at coarse resolution (CI-sized)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from sphsand import io, record, resolve, runner
+from sphsand.plotting import export_vtk, plot_snapshot
+
+
+def column(a, spacing, material, **extra):
+    return {"scene": "column", "spacing": spacing, "material": material, "column": {"aspect_ratio": a}, **extra}
+
+
+def simsand(e0):
+    return {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": e0}}
+
+
+DP = {"model": "drucker_prager", "set": "bui2008_aluminium"}
+
+
+@pytest.fixture(scope="module")
+def dp_column():
+    """Aluminium-bar column (Bui et al. 2008 material) on a rough base: base friction
+    mu = tan(phi) = 0.36, as rough as the material itself. (With the default mu = tan(phi/2) =
+    0.17 the block slides on the base and no top stays undisturbed.)"""
+    out = runner.run(resolve(column(0.5, 0.005, DP, column={"aspect_ratio": 0.5, "base_friction": 0.36})))
+    return out, record.build(out)
+
+
+def sand_pair(spacing):
+    runs = {}
+    for e0 in (0.75, 1.05):
+        out = runner.run(resolve(column(3.0, spacing, simsand(e0))))
+        runs[e0] = (out, record.build(out))
+    return runs
+
+
+@pytest.fixture(scope="module")
+def sand_columns():
+    """a = 3 at 12.5 mm spacing (8 x 24 particles): coarse, CI-sized."""
+    return sand_pair(0.0125)
+
+
+def stop_time(ds, fraction=1e-4):
+    """t/tc after which the kinetic energy stays below `fraction` of the released energy."""
+    released = ds.potential_energy.values[0] - ds.potential_energy.values
+    moving = ds.kinetic_energy.values >= fraction * np.maximum(released, 1e-30)
+    return float(ds.t.values[np.nonzero(moving)[0][-1] + 1]) if moving.any() else 0.0
+
+
+def test_dp_column_collapses_to_rest_with_undisturbed_top_and_failure_line(dp_column):
+    out, ds = dp_column
+    a, dx_over_di = 0.5, 0.005 / 0.1
+    assert ds.attrs["stop_reason"] == "rest"
+    assert abs(float(ds.height_final) - a) <= dx_over_di  # the top stays at hi (within a particle)
+    assert float(ds.runout_final) > 0.3
+    # failure line: an undisturbed wedge behind a line through the material, flowing zone ahead
+    final = ds.isel(snapshot=-1)
+    x0 = np.asarray(out.sim.scene.engine["positions"])  # initial positions, original order
+    eps = final.deviatoric_plastic_strain.values
+    top_back = (x0[:, 0] < 0.3 * 0.1) & (x0[:, -1] > 0.6 * 0.05)
+    assert np.median(eps[top_back]) < 0.05
+    front_base = (x0[:, 0] > 0.8 * 0.1) & (x0[:, -1] < 0.3 * 0.05)
+    assert np.median(eps[front_base]) > 0.2
+    # the boundary (eps = 5 %) climbs from the gate foot towards the top: a line, not a blob
+    zs, xs = [], []
+    for z in np.unique(np.round(x0[:, -1], 6)):
+        row = np.abs(x0[:, -1] - z) < 1e-9
+        order = np.argsort(x0[row, 0])
+        crossed = np.nonzero(eps[row][order] > 0.05)[0]
+        if crossed.size:
+            zs.append(z)
+            xs.append(x0[row][order][crossed[0], 0])
+    (slope, intercept), residual = np.polyfit(xs, zs, 1, full=True)[:2][0], np.polyfit(xs, zs, 1, full=True)[1]
+    r2 = 1.0 - residual[0] / np.sum((np.asarray(zs) - np.mean(zs)) ** 2)
+    angle = np.degrees(np.arctan(-slope))
+    print(f"DP a=0.5: runout {float(ds.runout_final):.3f}, height {float(ds.height_final):.3f}, "
+          f"failure line {angle:.0f} deg from the horizontal (R^2 {r2:.3f}; Rankine 45 + phi/2 = 54.9)")
+    assert len(zs) == 10 and slope < 0 and r2 > 0.95  # one straight line, rising towards the back
+    assert xs[0] > 0.7 * 0.1 and xs[-1] < 0.5 * 0.1  # from near the gate foot to the top surface
+
+
+def test_denser_stands_higher(sand_columns):
+    """Above a = 1.15 the denser column keeps the higher deposit (Yin et al. 2018, Fig. 11b).
+    Measured at 12.5 mm: 1.384 (e0 = 0.75) vs 1.320 (1.05); at 5 mm: 1.357 vs 1.263."""
+    dense, loose = sand_columns[0.75][1], sand_columns[1.05][1]
+    print("a=3 height e0=0.75:", float(dense.height_final), " e0=1.05:", float(loose.height_final))
+    assert float(dense.height_final) > float(loose.height_final)
+
+
+@pytest.mark.slow
+def test_looser_runs_farther_at_5_mm():
+    """The runout ordering needs resolution: at 12.5 mm it is reversed (dense 4.05, loose 3.65,
+    within the resolution error of a particle), at 5 mm (20 x 60 particles, 8 min a run) the
+    looser column runs out (marginally) farther: 5.59 vs 5.58."""
+    runs = sand_pair(0.005)
+    dense, loose = runs[0.75][1], runs[1.05][1]
+    assert float(loose.runout_final) > float(dense.runout_final)
+    assert float(dense.height_final) > float(loose.height_final)
+
+
+def test_motion_ends_by_about_3_to_4_tc(sand_columns, dp_column):
+    for e0, (out, ds) in sand_columns.items():
+        t_stop = stop_time(ds)
+        print(f"a=3 e0={e0}: motion ends at {t_stop:.2f} tc ({ds.attrs['stop_reason']})")
+        assert ds.attrs["stop_reason"] == "rest"
+        assert 2.0 <= t_stop <= 4.5
+
+
+def test_mass_conserved_exactly_and_energy_budget_closes(sand_columns, dp_column):
+    for out, ds in [dp_column, *sand_columns.values()]:
+        sim = out.sim
+        n0 = sim.scene.derived["n_particles"]
+        assert sim.n_material == n0 == ds.sizes["particle"]
+        m0 = sim.scene.engine["density"] * sim.scene.config["spacing"] ** sim.scene.dimension
+        assert np.all(np.asarray(sim.mass) == m0)
+        released = ds.potential_energy.values[0] - ds.potential_energy.values[-1]
+        budget = (ds.kinetic_energy + ds.potential_energy - ds.potential_energy[0] + ds.work_stress
+                  + ds.work_viscous + ds.work_friction + ds.work_damping + ds.work_contact - ds.work_wall)
+        print(f"{sim.engine.model_name}: energy budget residual {float(abs(budget).max()) / released:.2e} of released")
+        assert float(abs(budget).max()) < 1e-3 * released
+
+
+def test_record_round_trips_and_reruns(tmp_path, dp_column):
+    out, ds = dp_column
+    path = io.write_netcdf(ds, tmp_path / "dp.nc")
+    back = io.open_record(path)
+    scene = json.loads(back.attrs["scene"])
+    again = resolve(scene)
+    assert again.derived["n_particles"] == out.sim.n_material
+    assert np.array_equal(again.engine["positions"], out.sim.scene.engine["positions"])
+    for name in ("runout", "height", "kinetic_energy", "position", "deviatoric_plastic_strain"):
+        assert name in back and back[name].attrs["units"] and back[name].attrs["long_name"]
+    assert back.attrs["git_revision"] and back.attrs["stop_reason"] == "rest"
+    assert float(back.runout_final) == float(ds.runout_final)
+
+
+def test_snapshot_plot_and_vtk_export(tmp_path, dp_column):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    _, ds = dp_column
+    ax = plot_snapshot(ds)
+    ax.figure.savefig(tmp_path / "snap.png")
+    pvd = export_vtk(ds, tmp_path / "vtk")
+    import meshio
+
+    mesh = meshio.read(tmp_path / "vtk" / "snapshot_0000.vtu")
+    assert mesh.points.shape[0] == ds.sizes["particle"]
+    assert "deviatoric_plastic_strain" in mesh.point_data
+    assert pvd.read_text().count("<DataSet") == ds.sizes["snapshot"]

@@ -1,0 +1,115 @@
+"""The Snakemake study pipeline: dry runs of every study, a tiny 2 x 2 study end to end (also
+through the cluster path), the combined dataset, failures reported with their grid point."""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+TINY = yaml.safe_load((ROOT / "tests/data/tiny_study.yaml").read_text())
+
+
+def snakemake(*args, cwd=ROOT, check=True):
+    r = subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True)
+    if check:
+        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    return r
+
+
+@pytest.mark.parametrize("study", sorted(p.name for p in (ROOT / "studies").glob("*.yaml")))
+def test_dry_run_of_every_study(study):
+    r = snakemake("-n", "--forceall", "--configfile", f"studies/{study}")
+    assert "simulate" in r.stdout and "combine" in r.stdout
+
+
+def study_file(tmp_path, name, **changes):
+    s = {**TINY, "name": name, **changes}
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(s))
+    return path
+
+
+@pytest.fixture(scope="module")
+def tiny_result(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("study")
+    name = "pytest_tiny"
+    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    path = study_file(tmp, name)
+    snakemake("--cores", "2", "--configfile", str(path))
+    snakemake("--cores", "1", "--configfile", str(path), "--report", f"results/{name}/report.html")
+    yield ROOT / "results" / name
+    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+
+
+def test_tiny_study_end_to_end(tiny_result):
+    for f in ("collapse.nc", "report.html", "lube_deviation.csv", "figures/fig11_final_runout_height.png",
+              "figures/fig13_14_time_series.png", "figures/fig12_final_deposits.png", "figures/fig10_plastic_strain.png"):
+        assert (tiny_result / f).stat().st_size > 0, f
+    assert len(list((tiny_result / "benchmarks").glob("*.tsv"))) == 4
+    html = (tiny_result / "report.html").read_text()
+    assert "fig11_final_runout_height.png" in html
+
+
+def test_combined_dataset_structure(tiny_result):
+    with xr.open_dataset(tiny_result / "collapse.nc") as ds:
+        assert dict(ds.sizes) == {"aspect_ratio": 2, "e0": 2, "t": 41}
+        assert ds.runout.dims == ("aspect_ratio", "e0", "t") and ds.height.dims == ("aspect_ratio", "e0", "t")
+        for name in ("runout_final", "height_final", "spacing", "particles", "steps", "wall_time", "stop_reason"):
+            assert ds[name].dims == ("aspect_ratio", "e0"), name
+        assert ds.runout_lube.dims == ("aspect_ratio",) and np.allclose(ds.runout_lube, [0.6, 1.2])
+        assert np.allclose(ds.height_lube, [0.5, 1.0])
+        # at the release only the geostatic settlement has moved the particles (micrometres)
+        assert np.all(np.abs(ds.runout.isel(t=0)) < 1e-3) and np.all(np.isfinite(ds.runout_final))
+        for name in ds.data_vars:
+            assert "long_name" in ds[name].attrs, name
+        assert ds.t.attrs["units"] == "1"
+
+
+def test_notebook_executes(tiny_result, tmp_path):
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(ROOT / "analysis" / "example.ipynb", as_version=4)
+    os.environ["SPHSAND_COLLAPSE"] = str(tiny_result / "collapse.nc")
+    os.environ["SPHSAND_FIGURE"] = str(tmp_path / "fig.png")
+    NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(ROOT)}}).execute()
+    assert (tmp_path / "fig.png").stat().st_size > 0
+
+
+def test_failed_run_is_reported_with_its_grid_point(tmp_path):
+    """A base too short for the runout (runout_room 0.3 di) lets the flow leave the domain: the
+    guard stops each run, its record is written marked failed with the reason (step, time,
+    particle), the combine step lists each grid point with its reason, and the workflow
+    finishes."""
+    name = "pytest_fail"
+    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    scene = {**TINY["scene"], "column": {"aspect_ratio": 1.0, "runout_room": 0.3}}
+    path = study_file(tmp_path, name, scene=scene, grid={"aspect_ratio": [1.0], "e0": [0.75, 1.05]})
+    r = snakemake("results/pytest_fail/collapse.nc", "--cores", "2", "--configfile", str(path))
+    try:
+        with xr.open_dataset(ROOT / "results" / name / "collapse.nc") as ds:
+            assert set(ds.stop_reason.values.ravel()) == {"failed"}
+            assert all("left the domain" in str(e) for e in ds.error.values.ravel())
+        assert "failed grid point a = 1, e0 = 0.75" in r.stdout + (ROOT / "results" / name / "logs" / "combine.log").read_text()
+    finally:
+        shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+
+
+def test_cluster_path_with_local_submit_script(tmp_path):
+    name = "pytest_cluster"
+    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    path = study_file(tmp_path, name, grid={"aspect_ratio": [0.5], "e0": [0.75, 1.05]})
+    try:
+        snakemake("results/pytest_cluster/collapse.nc", "--profile", "profiles/local-cluster", "--configfile", str(path))
+        with xr.open_dataset(ROOT / "results" / name / "collapse.nc") as ds:
+            assert dict(ds.sizes)["e0"] == 2 and np.all(ds.failed == 0)
+    finally:
+        shutil.rmtree(ROOT / "results" / name, ignore_errors=True)

@@ -1,0 +1,22 @@
+# All grid points into results/<study>/collapse.nc (aspect_ratio, e0, t = t/tc), with the
+# per-run metadata and the Lube et al. (2005) predictions; failed points are listed, not dropped.
+rule combine:
+    input:
+        expand(f"{RESULTS}/runs/{{point}}.nc", point=sorted(POINTS)),
+    output:
+        report(f"{RESULTS}/collapse.nc", category="Data", caption="../report/collapse.rst"),
+    log:
+        f"{RESULTS}/logs/combine.log",
+    script:
+        "../scripts/combine.py"
+
+
+rule lube_table:
+    input:
+        f"{RESULTS}/collapse.nc",
+    output:
+        report(f"{RESULTS}/lube_deviation.csv", category="Tables", caption="../report/lube_table.rst"),
+    log:
+        f"{RESULTS}/logs/lube_table.log",
+    script:
+        "../scripts/lube_table.py"

@@ -1,0 +1,35 @@
+# Study schema (JSON Schema 2020-12 in YAML): a grid of aspect ratio x initial void ratio over
+# one scene template. The scene of every grid point is then validated against the scene
+# schema of the Python package (bindings/sphsand/schemas/scene.schema.yaml) by
+# sphsand.study, the same validation `python -m sphsand run` applies.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sphsand study
+type: object
+additionalProperties: false
+required: [name, scene, grid]
+properties:
+  name: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "study name: results go to results/<name>/"}
+  description: {type: string}
+  scene:
+    type: object
+    description: "scene template (a scene; the grid sets column.aspect_ratio and the initial void ratio)"
+  grid:
+    type: object
+    additionalProperties: false
+    required: [aspect_ratio, e0]
+    properties:
+      aspect_ratio:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 20}
+      e0:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2}
+  threads: {type: integer, minimum: 1, maximum: 256, default: 1, description: "OpenMP threads per run"}
+  mem_mb: {type: integer, minimum: 100, default: 2000}
+  runtime: {type: integer, minimum: 1, default: 120, description: "minutes per run (cluster)"}
+  t_samples: {type: integer, minimum: 2, maximum: 100000, default: 161, description: "points of the common t/tc axis"}
+  t_max: {type: number, exclusiveMinimum: 0, maximum: 100, default: 8.0, description: "end of the common t/tc axis"}

@@ -1,0 +1,12 @@
+"""Snakemake job: combine the per-run records; report failed grid points with their reason."""
+import logging
+
+from sphsand.study import combine, failures, load_study
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821
+                    format="%(asctime)s %(levelname)s %(message)s")
+study = load_study(snakemake.config)  # noqa: F821
+ds = combine(snakemake.input, snakemake.output[0], study)  # noqa: F821
+for line in failures(ds):
+    logging.error("failed grid point: %s", line)
+    print(f"sphsand study {study['name']}: failed grid point {line}")

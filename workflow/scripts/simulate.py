@@ -1,0 +1,17 @@
+"""Snakemake job: one grid point -> its NetCDF record (atomic; marked failed on a guard)."""
+import logging
+
+from sphsand.study import run_point
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821
+                    format="%(asctime)s %(levelname)s %(message)s")
+from sphsand.study import load_study, point_label  # noqa: E402
+
+study = load_study(snakemake.config)  # noqa: F821
+points = {point_label(a, e): (a, e) for a in study["grid"]["aspect_ratio"] for e in study["grid"]["e0"]}
+a, e0 = points[snakemake.wildcards.point]  # noqa: F821
+ds = run_point(study, a, e0, snakemake.output[0], threads=snakemake.threads)  # noqa: F821
+logging.info("%s: %s after %s steps, %.1f s wall", snakemake.wildcards.point, ds.attrs["stop_reason"],  # noqa: F821
+             ds.attrs["steps"], ds.attrs["wall_time"])
+if ds.attrs["failed"]:
+    logging.error("grid point %s failed: %s", snakemake.wildcards.point, ds.attrs["error"])  # noqa: F821
