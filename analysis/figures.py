@@ -98,3 +98,37 @@ def fig10(paths, out):
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
+
+
+def fig5(paths, out):
+    """Yin et al. (2018) Fig. 5a: channel, final free surface and failure line per e0. The
+    failure line is the boundary of the sheared zone: per height, the first particle from the
+    fixed wall whose deviatoric plastic strain exceeds 5 %, in the initial configuration."""
+    runs, _, e_vals = _grid(paths)
+    fig, ax = plt.subplots(figsize=(9, 3.8))
+    for r in sorted(runs, key=lambda r: float(r.e0.values[0])):
+        e0 = float(r.e0.values[0])
+        if "position" not in r:
+            continue
+        scene = json.loads(r.attrs["scene"])
+        spacing = scene["spacing"]
+        first = r.position.isel(aspect_ratio=0, e0=0, snapshot=0).values
+        final = r.position.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        eps = r.deviatoric_plastic_strain.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        xs, zs = free_surface(final[:, 0], final[:, -1], spacing)
+        (line,) = ax.plot(xs, zs, label=f"e0 = {e0:g}: free surface")
+        heights, fronts = [], []
+        for z in np.unique(np.round(first[:, -1], 9)):
+            row = np.abs(first[:, -1] - z) < 1e-9
+            order = np.argsort(first[row, 0])
+            crossed = np.nonzero(eps[row][order] > 0.05)[0]
+            if crossed.size:
+                heights.append(z)
+                fronts.append(first[row][order][crossed[0], 0])
+        ax.plot(fronts, heights, "--", color=line.get_color(), label=f"e0 = {e0:g}: failure line")
+    ax.set_aspect("equal")
+    ax.set(xlabel="x (m)", ylabel="z (m)", title="channel: final free surfaces and failure lines")
+    ax.legend(frameon=False, fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)

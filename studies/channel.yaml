@@ -7,7 +7,7 @@ scene:
   spacing: 0.005
   material: {model: simsand, set: toyoura}
   channel: {length: 0.2, wall_speed: 1.0}
-  output: {snapshots: [0.05, 0.1, 0.3, 0.6]}
+  output: {snapshots: [0.0, 0.05, 0.1, 0.3, 0.6]}
 grid:
   aspect_ratio: [0.5]
   e0: [0.75, 0.85, 0.95, 1.05]

@@ -151,3 +151,25 @@ def test_snapshot_plot_and_vtk_export(tmp_path, dp_column):
     assert mesh.points.shape[0] == ds.sizes["particle"]
     assert "deviatoric_plastic_strain" in mesh.point_data
     assert pvd.read_text().count("<DataSet") == ds.sizes["snapshot"]
+
+
+def test_channel_runs_to_rest_with_its_wall_moving_away():
+    """The channel of Bui et al. (2008): 0.2 x 0.1 m, right wall leaving at 1 m/s (coarse 10 mm)."""
+    scene = {"scene": "channel", "spacing": 0.01, "material": simsand(0.95),
+             "output": {"snapshots": [0.0, 0.05]}}
+    out = runner.run(resolve(scene))
+    ds = record.build(out)
+    assert ds.attrs["stop_reason"] == "rest"
+    assert float(ds.runout_final) > 0.2 and abs(float(ds.height_final) - 0.5) < 0.05
+    assert ds.sizes["snapshot"] == 3  # the two requested and the final one
+
+
+def test_3d_slab_column_runs():
+    """The paper's 3D slab between free-slip symmetry planes, smoke-sized (2 particles thick)."""
+    scene = column(1.0, 0.02, simsand(0.95), dimension=3,
+                   run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.05}})
+    scene["column"]["slab_thickness"] = 0.04
+    out = runner.run(resolve(scene))
+    ds = record.build(out)
+    assert out.sim.scene.dimension == 3 and ds.sizes["component"] == 3
+    assert not out.failed and float(ds.runout.values[-1]) > 0.0

@@ -41,3 +41,14 @@ rule fig10:
         f"{RESULTS}/logs/fig10.log",
     script:
         "../scripts/figures.py"
+
+
+rule fig5:
+    input:
+        expand(f"{RESULTS}/runs/{{point}}.nc", point=sorted(POINTS)),
+    output:
+        report(f"{RESULTS}/figures/fig5_channel.png", category="Figures", caption="../report/fig5.rst"),
+    log:
+        f"{RESULTS}/logs/fig5.log",
+    script:
+        "../scripts/figures.py"
