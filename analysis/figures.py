@@ -12,6 +12,7 @@ import numpy as np
 
 from sphsand import io
 from sphsand.plotting import free_surface
+from sphsand.probes import failure_line
 from sphsand.scenes import lube_height, lube_runout
 
 
@@ -117,14 +118,7 @@ def fig5(paths, out):
         eps = r.deviatoric_plastic_strain.isel(aspect_ratio=0, e0=0, snapshot=-1).values
         xs, zs = free_surface(final[:, 0], final[:, -1], spacing)
         (line,) = ax.plot(xs, zs, label=f"e0 = {e0:g}: free surface")
-        heights, fronts = [], []
-        for z in np.unique(np.round(first[:, -1], 9)):
-            row = np.abs(first[:, -1] - z) < 1e-9
-            order = np.argsort(first[row, 0])
-            crossed = np.nonzero(eps[row][order] > 0.05)[0]
-            if crossed.size:
-                heights.append(z)
-                fronts.append(first[row][order][crossed[0], 0])
+        fronts, heights = failure_line(first, eps, 0.05)
         ax.plot(fronts, heights, "--", color=line.get_color(), label=f"e0 = {e0:g}: failure line")
     ax.set_aspect("equal")
     ax.set(xlabel="x (m)", ylabel="z (m)", title="channel: final free surfaces and failure lines")

@@ -23,10 +23,34 @@ py::array view(M& m, std::ptrdiff_t rows, py::handle owner) {
   }
 }
 
+/// Live NumPy views of the material rows of each particle field (current storage order; `id`
+/// maps rows to original particles), kept alive by the simulation object.
+template <int D, class Cls>
+void def_views(Cls& cls) {
+  using Sim = Simulation<D>;
+  auto add = [&cls](const char* name, auto member) {
+    cls.def_property_readonly(name, [member](py::object self) {
+      auto& p = self.cast<Sim&>().particles();
+      return view(p.*member, p.n_soil, self);
+    });
+  };
+  add("position", &Particles<D>::position);
+  add("velocity", &Particles<D>::velocity);
+  add("acceleration", &Particles<D>::acceleration);
+  add("stress", &Particles<D>::stress);
+  add("density", &Particles<D>::density);
+  add("mass", &Particles<D>::mass);
+  add("state", &Particles<D>::state);
+  add("wave_speed", &Particles<D>::wave_speed);
+  add("id", &Particles<D>::id);
+}
+
 template <int D>
 void register_dim(py::module_& m, const char* name) {
   using Sim = Simulation<D>;
-  py::class_<Sim>(m, name)
+  py::class_<Sim> cls(m, name);
+  def_views<D>(cls);
+  cls
       .def(py::init([](const py::dict& d) { return std::make_unique<Sim>(scene_spec<D>(d)); }))
       .def("step", [](Sim& s) {
         py::gil_scoped_release release;
@@ -97,43 +121,7 @@ void register_dim(py::module_& m, const char* name) {
       .def("velocity_gradient", [](Sim& s) { return s.velocity_gradient(); })
       .def("zero_velocities", &Sim::zero_velocities)
       .def("set_damping", &Sim::set_damping)
-      // live views (current storage order; `id` maps rows to original particles)
-      .def_property_readonly("position", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().position, s.particles().n_soil, self);
-      })
-      .def_property_readonly("velocity", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().velocity, s.particles().n_soil, self);
-      })
-      .def_property_readonly("acceleration", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().acceleration, s.particles().n_soil, self);
-      })
-      .def_property_readonly("stress", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().stress, s.particles().n_soil, self);
-      })
-      .def_property_readonly("density", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().density, s.particles().n_soil, self);
-      })
-      .def_property_readonly("mass", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().mass, s.particles().n_soil, self);
-      })
-      .def_property_readonly("state", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().state, s.particles().n_soil, self);
-      })
-      .def_property_readonly("wave_speed", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().wave_speed, s.particles().n_soil, self);
-      })
-      .def_property_readonly("id", [](py::object self) {
-        auto& s = self.cast<Sim&>();
-        return view(s.particles().id, s.particles().n_soil, self);
-      })
+      // live field views: def_views above
       .def_property_readonly("wall_position", [](const Sim& s) {
         const auto& p = s.particles();
         return RowBlock<D>(p.position.bottomRows(p.n_total - p.n_soil));

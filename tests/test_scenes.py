@@ -7,6 +7,7 @@ import pytest
 
 from sphsand import io, record, resolve, runner
 from sphsand.plotting import export_vtk, plot_snapshot
+from sphsand.probes import failure_line
 
 
 def column(a, spacing, material, **extra):
@@ -65,15 +66,9 @@ def test_dp_column_collapses_to_rest_with_undisturbed_top_and_failure_line(dp_co
     front_base = (x0[:, 0] > 0.8 * 0.1) & (x0[:, -1] < 0.3 * 0.05)
     assert np.median(eps[front_base]) > 0.2
     # the boundary (eps = 5 %) climbs from the gate foot towards the top: a line, not a blob
-    zs, xs = [], []
-    for z in np.unique(np.round(x0[:, -1], 6)):
-        row = np.abs(x0[:, -1] - z) < 1e-9
-        order = np.argsort(x0[row, 0])
-        crossed = np.nonzero(eps[row][order] > 0.05)[0]
-        if crossed.size:
-            zs.append(z)
-            xs.append(x0[row][order][crossed[0], 0])
-    (slope, intercept), residual = np.polyfit(xs, zs, 1, full=True)[:2][0], np.polyfit(xs, zs, 1, full=True)[1]
+    xs, zs = failure_line(x0, eps, 0.05)
+    fit, residual = np.polyfit(xs, zs, 1, full=True)[:2]
+    slope = fit[0]
     r2 = 1.0 - residual[0] / np.sum((np.asarray(zs) - np.mean(zs)) ** 2)
     angle = np.degrees(np.arctan(-slope))
     print(f"DP a=0.5: runout {float(ds.runout_final):.3f}, height {float(ds.height_final):.3f}, "

@@ -67,12 +67,8 @@ def _geostatic_stress(positions: np.ndarray, hi: float, rho: float, g: float, k0
     depth = hi - positions[:, -1]
     sv = -rho * g * depth
     stress = np.zeros((len(positions), 6))
-    stress[:, :] = 0.0
-    dim = positions.shape[1]
-    vertical = dim - 1
-    for d in range(3):
-        stress[:, d] = k0 * sv
-    stress[:, vertical] = sv
+    stress[:, :3] = (k0 * sv)[:, None]
+    stress[:, positions.shape[1] - 1] = sv  # the vertical axis is the last coordinate
     return stress
 
 
@@ -141,17 +137,15 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
     top = height * 1.5 + margin
     lower2, upper2 = [-margin - dx, -margin - dx], [x_end + margin, top + 0.5 * height]
     if dim == 2:
-        corner = lambda x, z: [x, z]  # noqa: E731
         body = {"box": {"lower": [0.0, 0.0], "upper": [length, height]}}
         domain = {"lower": lower2, "upper": upper2}
     else:
-        corner = None
         body = {"box": {"lower": [0.0, 0.0, 0.0], "upper": [length, thickness, height]}}
         domain = {"lower": [lower2[0], -margin - dx, lower2[1]], "upper": [upper2[0], thickness + margin + dx, upper2[1]]}
 
     def span(x0, z0, x1, z1):
         if dim == 2:
-            return corner(x0, z0), corner(x1, z1)
+            return [x0, z0], [x1, z1]
         return [x0, -margin, z0], [x1, thickness + margin, z1]
 
     def normal(nx, nz):

@@ -235,7 +235,7 @@ $defs:
         additionalProperties: false
         description: "damped gravity stage before the release; off when absent"
         properties:
-          damping_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.5, description: "c_d in units of the lowest column mode, 2 pi c / (4 H) ... see scenes.py"}
+          damping_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.5, description: "zeta: c_d = 2 zeta omega_1, omega_1 = pi c / (2 H) the lowest column mode"}
           kinetic_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: "stop when KE < tolerance * m g H"}
           max_time: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 2.0, description: "s"}
       rest:
