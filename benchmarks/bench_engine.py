@@ -73,7 +73,8 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--quick", action="store_true", help="small sizes (smoke test)")
     args = ap.parse_args(argv)
-    cases = [("drucker_prager", 10_000)] if not args.quick else [("drucker_prager", 1_000)]
+    cases = ([("drucker_prager", 10_000), ("simsand", 10_000)] if not args.quick
+             else [("drucker_prager", 1_000)])
     results = []
     for model, n in cases:
         for threads in (1, 2):
