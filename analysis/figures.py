@@ -118,7 +118,7 @@ def fig5(paths, out):
         eps = r.deviatoric_plastic_strain.isel(aspect_ratio=0, e0=0, snapshot=-1).values
         xs, zs = free_surface(final[:, 0], final[:, -1], spacing)
         (line,) = ax.plot(xs, zs, label=f"e0 = {e0:g}: free surface")
-        fronts, heights = failure_line(first, eps, 0.05)
+        fronts, heights = failure_line(first, eps, spacing, 0.05)
         ax.plot(fronts, heights, "--", color=line.get_color(), label=f"e0 = {e0:g}: failure line")
     ax.set_aspect("equal")
     ax.set(xlabel="x (m)", ylabel="z (m)", title="channel: final free surfaces and failure lines")

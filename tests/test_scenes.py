@@ -66,7 +66,7 @@ def test_dp_column_collapses_to_rest_with_undisturbed_top_and_failure_line(dp_co
     front_base = (x0[:, 0] > 0.8 * 0.1) & (x0[:, -1] < 0.3 * 0.05)
     assert np.median(eps[front_base]) > 0.2
     # the boundary (eps = 5 %) climbs from the gate foot towards the top: a line, not a blob
-    xs, zs = failure_line(x0, eps, 0.05)
+    xs, zs = failure_line(x0, eps, 0.005, 0.05)
     fit, residual = np.polyfit(xs, zs, 1, full=True)[:2]
     slope = fit[0]
     r2 = 1.0 - residual[0] / np.sum((np.asarray(zs) - np.mean(zs)) ** 2)

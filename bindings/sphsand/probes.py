@@ -15,18 +15,20 @@ import numpy as np
 from .simulation import Simulation, stress_invariants
 
 
-def failure_line(initial: np.ndarray, eps_d: np.ndarray, threshold: float = 0.05) -> tuple[list, list]:
-    """The boundary of the sheared zone, in the initial configuration: for each initial height
-    (lattice row), the position of the first particle from the back wall whose deviatoric
-    plastic strain exceeds `threshold`. Returns (x, z) lists, rows without such a particle left
-    out."""
+def failure_line(initial: np.ndarray, eps_d: np.ndarray, spacing: float, threshold: float = 0.05) -> tuple[list, list]:
+    """The boundary of the sheared zone, in the initial configuration: for each initial lattice
+    row (heights binned by the spacing), the position of the first particle from the back wall
+    whose deviatoric plastic strain exceeds `threshold`. Returns (x, z) lists; rows without such
+    a particle are left out."""
     xs, zs = [], []
-    for z in np.unique(np.round(initial[:, -1], 9)):
-        row = np.abs(initial[:, -1] - z) < 1e-9
+    rows = np.floor(initial[:, -1] / spacing).astype(int)
+    for k in np.unique(rows):
+        row = rows == k
+        z = float(np.mean(initial[row, -1]))
         order = np.argsort(initial[row, 0])
         crossed = np.nonzero(eps_d[row][order] > threshold)[0]
         if crossed.size:
-            zs.append(float(z))
+            zs.append(z)
             xs.append(float(initial[row][order][crossed[0], 0]))
     return xs, zs
 
