@@ -46,7 +46,6 @@ class RunOutcome:
     geostatic: dict
     failed: bool = False
     error: str = ""
-    release_potential: float = 0.0
 
 
 def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
@@ -80,11 +79,11 @@ def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
             "tolerance": tol, "steps": sim.steps}
 
 
-def run(scene, progress=None, threads: int | None = None, checkpoint=None) -> RunOutcome:
+def run(scene, progress=None, threads: int | None = None) -> RunOutcome:
     """Runs a scene (path, mapping or ResolvedScene) to rest or t_end. Never raises for a
     numerical failure of the run: the outcome is marked failed with the reason."""
     start = wallclock.perf_counter()
-    sim = Simulation(scene, threads=threads) if checkpoint is None else checkpoint.simulation(scene, threads)
+    sim = Simulation(scene, threads=threads)
     cfg = sim.scene.config
     run_cfg = cfg["run"]
     probe = probes_mod.for_scene(sim.scene)
@@ -92,16 +91,13 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None) -> Ru
     series, snapshots = Series(), []
     stop_reason, failed, error = "t_end", False, ""
     try:
-        if checkpoint is not None and checkpoint.resumed:
-            series, snapshots, geo = checkpoint.series, checkpoint.snapshots, checkpoint.geostatic
-        else:
-            if "geostatic" in run_cfg:
-                geo = _geostatic(sim, run_cfg["geostatic"], progress)
-                log.info("geostatic stage: %s", geo)
-            series.add(0.0, **probe(sim))
-            for ts in cfg["output"]["snapshots"]:
-                if ts == 0.0:
-                    snapshots.append(probes_mod.snapshot(sim))
+        if "geostatic" in run_cfg:
+            geo = _geostatic(sim, run_cfg["geostatic"], progress)
+            log.info("geostatic stage: %s", geo)
+        series.add(0.0, **probe(sim))
+        for ts in cfg["output"]["snapshots"]:
+            if ts == 0.0:
+                snapshots.append(probes_mod.snapshot(sim))
         release_pe = series.values["potential_energy"][0]
         t_end, dt_out = run_cfg["t_end"], run_cfg["output_interval"]
         snap_times = sorted(t for t in cfg["output"]["snapshots"] if 0.0 < t <= t_end)
@@ -121,8 +117,6 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None) -> Ru
             values = probe(sim)
             series.add(sim.time, **values)
             probes_mod.check_energy(sim, values, release_pe, run_cfg["energy_growth_limit"])
-            if checkpoint is not None:
-                checkpoint.maybe_write(sim, series, snapshots, geo)
             if sim.steps >= run_cfg["max_steps"]:
                 stop_reason = "max_steps"
                 break
@@ -150,4 +144,4 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None) -> Ru
         snapshots.append(probes_mod.snapshot(sim))
     return RunOutcome(sim=sim, series=series, snapshots=snapshots, stop_reason=stop_reason,
                       wall_time=wallclock.perf_counter() - start, geostatic=geo, failed=failed,
-                      error=error, release_potential=series.values.get("potential_energy", [0.0])[0])
+                      error=error)

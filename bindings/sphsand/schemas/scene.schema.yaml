@@ -245,7 +245,6 @@ $defs:
         properties:
           fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
           hold_time: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.1, description: "s"}
-      checkpoint_interval: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "s of simulated time between checkpoints"}
       energy_growth_limit: {type: number, exclusiveMinimum: 0, default: 0.05, description: "guard: KE may exceed the released PE by at most this fraction"}
 
   output:

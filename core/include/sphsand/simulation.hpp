@@ -82,7 +82,6 @@ class Simulation {
   /// Sets all material velocities to zero and restarts the leapfrog (after a geostatic stage).
   void zero_velocities();
   void set_damping(Real c) { spec_.numerics.damping = c; }
-  void set_time(Real t) { time_ = t; }
 
   // Restart support: everything that evolves, beyond the particle arrays.
   struct Clock { Real time, dt, dt_previous; long steps; };

@@ -30,7 +30,7 @@ struct DruckerPragerParams {
 
 class DruckerPrager final : public ModelBase<DruckerPrager> {
  public:
-  explicit DruckerPrager(const DruckerPragerParams& p) : p_(p) {
+  explicit DruckerPrager(const DruckerPragerParams& p) {
     if (!(p.youngs_modulus > 0)) throw std::invalid_argument("youngs_modulus must be > 0");
     if (!(p.poisson_ratio > -1 && p.poisson_ratio < 0.5))
       throw std::invalid_argument("poisson_ratio must be in (-1, 0.5)");
@@ -79,7 +79,6 @@ class DruckerPrager final : public ModelBase<DruckerPrager> {
   Real k_c() const { return k_c_; }
 
  private:
-  DruckerPragerParams p_;
   Real bulk_ = 0, shear_ = 0, alpha_phi_ = 0, alpha_psi_ = 0, k_c_ = 0;
 };
 

@@ -17,7 +17,7 @@ struct LinearElasticParams {
 
 class LinearElastic final : public ModelBase<LinearElastic> {
  public:
-  explicit LinearElastic(const LinearElasticParams& p) : p_(p) {
+  explicit LinearElastic(const LinearElasticParams& p) {
     if (!(p.youngs_modulus > 0))
       throw std::invalid_argument("youngs_modulus must be > 0");
     if (!(p.poisson_ratio > -1 && p.poisson_ratio < 0.5))
@@ -40,7 +40,6 @@ class LinearElastic final : public ModelBase<LinearElastic> {
   Real shear_modulus() const { return shear_; }
 
  private:
-  LinearElasticParams p_;
   Real bulk_ = 0, shear_ = 0;
 };
 
