@@ -32,7 +32,7 @@ test-slow: install
 
 # the default study end to end: every grid point, collapse.nc, figures, report.html
 study: install
-	$(VENV)/bin/snakemake --cores $(CORES) --keep-going --configfile studies/$(STUDY).yaml
+	$(VENV)/bin/snakemake --cores $(CORES) --keep-going --rerun-incomplete --configfile studies/$(STUDY).yaml
 	$(VENV)/bin/snakemake --cores 1 --configfile studies/$(STUDY).yaml --report results/$(STUDY)/report.html
 
 bench: install

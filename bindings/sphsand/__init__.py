@@ -13,15 +13,20 @@ from .resolve import resolve  # noqa: E402
 from .simulation import Simulation  # noqa: E402
 
 
-def run(scene, out=None, progress=None, threads=None):
+def run(scene, out=None, progress=None, threads=None, checkpoint=None):
     """Runs a scene to rest or t_end; returns the record (xarray Dataset), written atomically to
-    `out` (NetCDF) when given."""
+    `out` (NetCDF) when given. With `checkpoint` (a path) the run is checkpointed and resumed
+    from a matching checkpoint (see :mod:`sphsand.checkpoint`), which is removed at the end."""
+    from pathlib import Path
+
     from . import io, record, runner
 
-    outcome = runner.run(scene, progress=progress, threads=threads)
+    outcome = runner.run(scene, progress=progress, threads=threads, checkpoint=checkpoint)
     ds = record.build(outcome)
     if out is not None:
         io.write_netcdf(ds, out)
+    if checkpoint is not None:
+        Path(checkpoint).unlink(missing_ok=True)
     return ds
 
 

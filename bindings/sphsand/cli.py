@@ -1,7 +1,9 @@
 """Command line: ``python -m sphsand run SCENE.yaml --out run.nc``.
 
 Exit status: 0 run finished, 1 the run failed a guard (the record is written, marked failed),
-2 the scene is invalid (nothing is written).
+2 the scene is invalid (nothing is written), 143 terminated by SIGTERM (a checkpoint is written;
+the same command resumes from it). A run killed outright (SIGKILL) resumes from its last
+periodic checkpoint.
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ import argparse
 import logging
 import sys
 import time
+from pathlib import Path
 
 
 def _progress(every_seconds: float = 5.0):
@@ -32,6 +35,11 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("scene", help="scene YAML file")
     p_run.add_argument("--out", required=True, help="NetCDF record to write (atomically)")
     p_run.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: scene / environment)")
+    p_run.add_argument("--checkpoint", default=None,
+                       help="checkpoint file (default: OUT.checkpoint.npz); resumed from when it matches the scene")
+    p_run.add_argument("--checkpoint-interval", type=float, default=None,
+                       help="wall-clock seconds between checkpoints (default: the scene's run.checkpoint_interval)")
+    p_run.add_argument("--no-checkpoint", action="store_true", help="neither write nor resume a checkpoint")
     p_run.add_argument("--quiet", action="store_true")
     p_check = sub.add_parser("check", help="validate a scene and print the resolved config")
     p_check.add_argument("scene")
@@ -51,8 +59,17 @@ def main(argv: list[str] | None = None) -> int:
 
         print(json.dumps(scene.config, indent=2, sort_keys=True))
         return 0
-    outcome = runner.run(scene, progress=_progress(), threads=args.threads)
+    checkpoint = None if args.no_checkpoint else (args.checkpoint or f"{args.out}.checkpoint.npz")
+    runner.terminate_on_sigterm()
+    try:
+        outcome = runner.run(scene, progress=_progress(), threads=args.threads, checkpoint=checkpoint,
+                             checkpoint_interval=args.checkpoint_interval)
+    except runner.Terminated as exc:
+        print(f"sphsand: {exc}; run again to resume from {checkpoint}", file=sys.stderr)
+        return 143
     io.write_netcdf(record.build(outcome), args.out)
+    if checkpoint:
+        Path(checkpoint).unlink(missing_ok=True)
     logging.getLogger("sphsand").info(
         "%s: %s after %d steps, %.1f s wall", args.out, outcome.stop_reason, outcome.sim.steps, outcome.wall_time)
     if outcome.failed:

@@ -3,7 +3,7 @@
 Coordinates: `t` = t/tc (tc = sqrt(hi/g) with hi the initial material height; 1 s without
 gravity), `snapshot`, `particle`, `component`. Every variable has `units` and `long_name`;
 the global attributes hold the resolved scene (JSON), engine version and git revision, thread
-count, wall time, steps, particle count and the stop reason.
+count, wall time (summed over resumed parts), whether it was resumed from a checkpoint, steps, particle count and the stop reason.
 """
 
 from __future__ import annotations
@@ -91,6 +91,7 @@ def build(outcome) -> xr.Dataset:
         "derived": json.dumps({k: v for k, v in scene.derived.items()}, sort_keys=True, default=float),
         "threads": np.int32(sim.threads),
         "wall_time": float(outcome.wall_time),
+        "resumed": np.int32(getattr(outcome, "resumed", False)),
         "steps": np.int32(sim.steps) if sim.steps < 2**31 else float(sim.steps),
         "n_particles": np.int32(sim.n_material),
         "stop_reason": outcome.stop_reason,

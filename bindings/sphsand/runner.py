@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import checkpoint as checkpoint_mod
 from . import probes as probes_mod
 from .simulation import Simulation
 
@@ -46,6 +47,7 @@ class RunOutcome:
     geostatic: dict
     failed: bool = False
     error: str = ""
+    resumed: bool = False
 
 
 def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
@@ -79,33 +81,67 @@ def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
             "tolerance": tol, "steps": sim.steps}
 
 
-def run(scene, progress=None, threads: int | None = None) -> RunOutcome:
+class Terminated(Exception):
+    """Raised (from a SIGTERM handler, see :func:`terminate_on_sigterm`) to stop a run; the runner
+    writes a checkpoint of the current step before letting it propagate."""
+
+
+def terminate_on_sigterm() -> None:
+    """Turns SIGTERM into :class:`Terminated` (checked by the engine between steps)."""
+    import signal
+
+    def handler(signum, frame):
+        raise Terminated(f"terminated by signal {signum}")
+
+    signal.signal(signal.SIGTERM, handler)
+
+
+def run(scene, progress=None, threads: int | None = None, checkpoint=None,
+        checkpoint_interval: float | None = None) -> RunOutcome:
     """Runs a scene (path, mapping or ResolvedScene) to rest or t_end. Never raises for a
-    numerical failure of the run: the outcome is marked failed with the reason."""
+    numerical failure of the run: the outcome is marked failed with the reason.
+
+    With `checkpoint` (a path), the release stage is checkpointed every `checkpoint_interval`
+    seconds of wall time (default: the scene's run.checkpoint_interval) at output times, and
+    on SIGTERM (see :func:`terminate_on_sigterm`) at the current step; a matching checkpoint
+    found at start is resumed from, giving the same bits as an uninterrupted run. The
+    checkpoint is left in place: the caller removes it once the record is written."""
     start = wallclock.perf_counter()
     sim = Simulation(scene, threads=threads)
     cfg = sim.scene.config
     run_cfg = cfg["run"]
     probe = probes_mod.for_scene(sim.scene)
-    geo = {}
-    series, snapshots = Series(), []
+    interval = run_cfg["checkpoint_interval"] if checkpoint_interval is None else checkpoint_interval
+    state = checkpoint_mod.load(checkpoint, sim) if checkpoint else None
+    resumed = state is not None
     stop_reason, failed, error = "t_end", False, ""
+    if state is None:
+        state = {"series_t": [], "series": {}, "snapshots": [], "geostatic": {}, "k": 0,
+                 "quiet_since": None, "release_pe": None, "wall_time": 0.0}
+    series = Series(state["series_t"], state["series"])
+    snapshots = state["snapshots"]
+    t_end, dt_out = run_cfg["t_end"], run_cfg["output_interval"]
+    snap_times = sorted(t for t in cfg["output"]["snapshots"] if 0.0 < t <= t_end)
+    rest = run_cfg.get("rest")
+    last_checkpoint = wallclock.perf_counter()
+
+    earlier_wall_time = state["wall_time"]  # spent by the runs this one resumes
+
+    def save_checkpoint() -> None:
+        checkpoint_mod.save(checkpoint, sim, {**state, "wall_time": earlier_wall_time + wallclock.perf_counter() - start})
+
     try:
-        if "geostatic" in run_cfg:
-            geo = _geostatic(sim, run_cfg["geostatic"], progress)
-            log.info("geostatic stage: %s", geo)
-        series.add(0.0, **probe(sim))
-        for ts in cfg["output"]["snapshots"]:
-            if ts == 0.0:
+        if not resumed:
+            if "geostatic" in run_cfg:
+                state["geostatic"] = _geostatic(sim, run_cfg["geostatic"], progress)
+                log.info("geostatic stage: %s", state["geostatic"])
+            series.add(0.0, **probe(sim))
+            if 0.0 in cfg["output"]["snapshots"]:
                 snapshots.append(probes_mod.snapshot(sim))
-        release_pe = series.values["potential_energy"][0]
-        t_end, dt_out = run_cfg["t_end"], run_cfg["output_interval"]
-        snap_times = sorted(t for t in cfg["output"]["snapshots"] if 0.0 < t <= t_end)
-        rest = run_cfg.get("rest")
-        quiet_since = None
-        k = len(series.t) - 1
+            state["release_pe"] = series.values["potential_energy"][0]
+        release_pe = state["release_pe"]
         while True:
-            t_next = min((k + 1) * dt_out, t_end)
+            t_next = min((state["k"] + 1) * dt_out, t_end)
             pending = [t for t in snap_times if sim.time < t < t_next - 1e-12]
             for ts in pending:
                 sim.advance(ts, progress=progress)
@@ -113,7 +149,7 @@ def run(scene, progress=None, threads: int | None = None) -> RunOutcome:
             sim.advance(t_next, progress=progress, max_steps=run_cfg["max_steps"] - sim.steps)
             if any(abs(t_next - ts) < 1e-12 for ts in snap_times):
                 snapshots.append(probes_mod.snapshot(sim))
-            k += 1
+            state["k"] += 1
             values = probe(sim)
             series.add(sim.time, **values)
             probes_mod.check_energy(sim, values, release_pe, run_cfg["energy_growth_limit"])
@@ -123,15 +159,24 @@ def run(scene, progress=None, threads: int | None = None) -> RunOutcome:
             released = release_pe - values["potential_energy"]
             if rest is not None and released > 0:
                 if values["kinetic_energy"] < rest["fraction"] * released:
-                    quiet_since = sim.time if quiet_since is None else quiet_since
-                    if sim.time - quiet_since >= rest["hold_time"] - 1e-12:
+                    if state["quiet_since"] is None:
+                        state["quiet_since"] = sim.time
+                    if sim.time - state["quiet_since"] >= rest["hold_time"] - 1e-12:
                         stop_reason = "rest"
                         break
                 else:
-                    quiet_since = None
+                    state["quiet_since"] = None
             if sim.time >= t_end - 1e-12:
                 stop_reason = "t_end"
                 break
+            if checkpoint and interval > 0 and wallclock.perf_counter() - last_checkpoint >= interval:
+                save_checkpoint()
+                last_checkpoint = wallclock.perf_counter()
+    except Terminated:
+        if checkpoint and state["release_pe"] is not None:
+            save_checkpoint()
+            log.warning("terminated at step %d, t = %.6g s: checkpoint %s written", sim.steps, sim.time, checkpoint)
+        raise
     except Exception as exc:  # guard errors and anything numerical: recorded, not lost
         from . import _core
 
@@ -143,5 +188,5 @@ def run(scene, progress=None, threads: int | None = None) -> RunOutcome:
     if cfg["output"]["final_snapshot"] and not failed:
         snapshots.append(probes_mod.snapshot(sim))
     return RunOutcome(sim=sim, series=series, snapshots=snapshots, stop_reason=stop_reason,
-                      wall_time=wallclock.perf_counter() - start, geostatic=geo, failed=failed,
-                      error=error)
+                      wall_time=earlier_wall_time + wallclock.perf_counter() - start,
+                      geostatic=state["geostatic"], failed=failed, error=error, resumed=resumed)

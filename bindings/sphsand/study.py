@@ -68,14 +68,19 @@ def load_study(source) -> dict:
     return study
 
 
-def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | None = None) -> xr.Dataset:
-    """Runs one grid point; the record is written atomically and marked failed on a guard."""
+def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | None = None,
+              checkpoint: str | Path | None = None) -> xr.Dataset:
+    """Runs one grid point; the record is written atomically and marked failed on a guard.
+    With `checkpoint`, the run is checkpointed (and resumed from a matching checkpoint); the
+    checkpoint is removed once the record is written."""
     scene = resolve(grid_scene(study, a, e0))
-    outcome = runner.run(scene, threads=threads or study["threads"])
+    outcome = runner.run(scene, threads=threads or study["threads"], checkpoint=checkpoint)
     ds = record.build(outcome)
     ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
     ds.attrs["grid_point"] = point_label(a, e0)
     io.write_netcdf(ds, out)
+    if checkpoint:
+        Path(checkpoint).unlink(missing_ok=True)
     return ds
 
 

@@ -8,3 +8,4 @@ seconds-between-status-checks: 1
 default-resources:
   mem_mb: 1000
   runtime: 10
+rerun-incomplete: true

@@ -7,6 +7,7 @@ rule simulate:
         f"{RESULTS}/runs/{{point}}.nc",
     params:
         engine=ENGINE,
+        checkpoint=lambda wc: f"{RESULTS}/checkpoints/{wc.point}.npz",
         scene=lambda wc: json.dumps(sphsand.study.grid_scene(STUDY, *POINTS[wc.point]), sort_keys=True),
     threads: STUDY["threads"]
     resources:

@@ -230,6 +230,7 @@ $defs:
       t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e4, default: 1.0, description: "end time (s, after release)"}
       output_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 0.01, description: "time-series interval (s)"}
       max_steps: {type: integer, minimum: 1, maximum: 1000000000000, default: 1000000000}
+      checkpoint_interval: {type: number, minimum: 0, maximum: 1.0e6, default: 600, description: "wall-clock seconds between checkpoints of the release stage, written at output times when the run has a checkpoint path (CLI --checkpoint, the workflow); 0 = only on SIGTERM"}
       geostatic:
         type: object
         additionalProperties: false

@@ -1,0 +1,101 @@
+"""Checkpoints of a run in its release stage: everything needed to continue it bit for bit.
+
+A checkpoint holds the engine's evolving arrays in the engine's current storage order (the
+material is re-sorted by cell, so the order is part of the state), the wall dummies' positions,
+the clock (time, dt, previous dt, step count), the energy ledger, and the runner's own state
+(recorded series, snapshots taken, output counter, rest timer, geostatic summary, wall time
+spent). Restoring it into a freshly built Simulation of the same scene and continuing gives the
+same bits as the uninterrupted run, at any thread count (the engine's loops are gather-style).
+
+The file is a NumPy ``.npz`` archive without pickled objects (metadata is a JSON string), written
+to a temporary file beside the target and renamed: a job killed while writing leaves the
+previous checkpoint intact. A checkpoint carries a fingerprint of the resolved scene and the
+engine; one that does not match the scene being run is never used.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import tempfile
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from . import _core
+
+log = logging.getLogger("sphsand")
+
+FORMAT = 1
+ENGINE_FIELDS = ("position", "velocity", "acceleration", "stress", "density", "mass", "state",
+                 "wave_speed", "id")
+
+
+def fingerprint(scene) -> str:
+    """Identity of a resolved scene and the engine build that runs it."""
+    text = json.dumps({"scene": scene.config, "engine": _core.version, "git": _core.git_revision,
+                       "format": FORMAT}, sort_keys=True, default=float)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def save(path: str | Path, sim, runner_state: dict) -> Path:
+    """Writes the checkpoint atomically. `runner_state` must be JSON-serialisable except for its
+    'snapshots' entry (a list of dicts of arrays)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    arrays = {f"engine/{name}": np.array(getattr(sim.engine, name)) for name in ENGINE_FIELDS}
+    arrays["engine/wall_position"] = np.array(sim.engine.wall_position)
+    state = dict(runner_state)
+    snapshots = state.pop("snapshots", [])
+    for k, snap in enumerate(snapshots):
+        for name, value in snap.items():
+            arrays[f"snapshot/{k}/{name}"] = np.asarray(value)
+    meta = {"format": FORMAT, "fingerprint": fingerprint(sim.scene), "clock": list(sim.engine.clock()),
+            "ledger": sim.engine.ledger(), "runner": state, "n_snapshots": len(snapshots),
+            "snapshot_fields": list(snapshots[0]) if snapshots else []}
+    arrays["meta"] = np.array(json.dumps(meta, default=float))
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **arrays)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def load(path: str | Path, sim) -> dict | None:
+    """Restores `sim` (freshly built from the same scene) from the checkpoint and returns the
+    runner state, or returns None (sim untouched) when there is no usable checkpoint: missing,
+    unreadable, or from another scene or engine build (logged)."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            meta = json.loads(str(data["meta"]))
+            if meta.get("format") != FORMAT or meta.get("fingerprint") != fingerprint(sim.scene):
+                log.warning("checkpoint %s is from another scene or engine build: not used", path)
+                return None
+            fields = {name: data[f"engine/{name}"] for name in ENGINE_FIELDS}
+            fields["wall_position"] = data["engine/wall_position"]
+            snapshots = [{name: (float(data[f"snapshot/{k}/{name}"]) if name == "time"
+                                 else data[f"snapshot/{k}/{name}"]) for name in meta["snapshot_fields"]}
+                         for k in range(meta["n_snapshots"])]
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError) as exc:
+        log.warning("checkpoint %s is unreadable (%s): not used", path, exc)
+        return None
+    sim.engine.restore(fields)
+    t, dt, dt_previous, steps = meta["clock"]
+    sim.engine.set_clock(float(t), float(dt), float(dt_previous), int(steps))
+    sim.engine.set_ledger(meta["ledger"])
+    state = meta["runner"]
+    state["snapshots"] = snapshots
+    log.info("resumed from checkpoint %s at step %d, t = %.6g s", path, int(steps), float(t))
+    return state

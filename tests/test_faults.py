@@ -1,0 +1,106 @@
+"""Faults: a run killed by SIGKILL or SIGTERM and started again resumes from its checkpoint and
+ends with the same bits as an uninterrupted run; broken or foreign checkpoints are never used;
+a killed job leaves no partial record."""
+
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from sphsand import io, resolve, runner
+from sphsand import checkpoint as checkpoint_mod
+from sphsand.simulation import Simulation
+
+SCENE = {"name": "restart", "scene": "column", "spacing": 0.01,
+         "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}},
+         "column": {"aspect_ratio": 2.0}, "output": {"snapshots": [0.03, 0.09]}, "run": {"t_end": 0.12}}
+
+
+def cli(*args, threads=1):
+    return [sys.executable, "-m", "sphsand", "run", *map(str, args), "--quiet", "--threads", str(threads)]
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    d = tmp_path_factory.mktemp("restart")
+    (d / "scene.yaml").write_text(yaml.safe_dump(SCENE))
+    r = subprocess.run(cli(d / "scene.yaml", "--out", d / "ref.nc", "--no-checkpoint"), capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return d, io.open_record(d / "ref.nc")
+
+
+def assert_same_bits(a, b):
+    assert set(a.data_vars) == set(b.data_vars)
+    for name in a.data_vars:
+        assert np.array_equal(a[name].values, b[name].values), name
+    for key in ("steps", "stop_reason", "scene", "n_particles"):
+        assert a.attrs[key] == b.attrs[key], key
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
+def test_killed_run_resumes_bitwise(reference, sig):
+    d, ref = reference
+    out, ck = d / f"run{int(sig)}.nc", d / f"run{int(sig)}.nc.checkpoint.npz"
+    proc = subprocess.Popen(cli(d / "scene.yaml", "--out", out, "--checkpoint-interval", "1e-9"),
+                            stderr=subprocess.PIPE, text=True)
+    while not ck.exists() and proc.poll() is None:
+        time.sleep(0.02)
+    time.sleep(0.3)
+    proc.send_signal(sig)
+    rc = proc.wait()
+    assert rc == (-9 if sig == signal.SIGKILL else 143), proc.stderr.read()
+    assert ck.exists() and not out.exists()
+    assert not [p for p in d.iterdir() if p.name.startswith(f".{out.name}")]  # no half-written record
+    # resumed on two threads: the engine's results do not depend on the thread count
+    r = subprocess.run(cli(d / "scene.yaml", "--out", out, threads=2), capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    back = io.open_record(out)
+    assert back.attrs["resumed"] == 1
+    assert_same_bits(ref, back)
+    assert not ck.exists()  # removed once the record is written
+
+
+def test_checkpoint_round_trip_in_process(tmp_path):
+    scene = resolve(SCENE)
+    ck = tmp_path / "ck.npz"
+    sim = Simulation(scene)
+    sim.advance(0.01)
+    checkpoint_mod.save(ck, sim, {"k": 3, "snapshots": []})
+    other = Simulation(scene)
+    state = checkpoint_mod.load(ck, other)
+    assert state == {"k": 3, "snapshots": []}
+    for name in checkpoint_mod.ENGINE_FIELDS:
+        assert np.array_equal(getattr(sim.engine, name), getattr(other.engine, name)), name
+    assert other.engine.clock() == sim.engine.clock()
+    sim.advance(0.02)
+    other.advance(0.02)
+    assert np.array_equal(sim.engine.stress, other.engine.stress)
+    assert np.array_equal(sim.engine.position, other.engine.position)
+
+
+def test_foreign_or_corrupt_checkpoint_is_not_used(tmp_path, caplog):
+    ck = tmp_path / "ck.npz"
+    sim = Simulation(resolve(SCENE))
+    sim.advance(0.005)
+    checkpoint_mod.save(ck, sim, {"snapshots": []})
+    other_scene = resolve({**SCENE, "material": {**SCENE["material"], "parameters": {"initial_void_ratio": 0.9}}})
+    fresh = Simulation(other_scene)
+    assert checkpoint_mod.load(ck, fresh) is None and fresh.time == 0.0
+    assert "another scene" in caplog.text
+    ck.write_bytes(ck.read_bytes()[:200])  # truncated, as by a crash of the file system
+    fresh = Simulation(resolve(SCENE))
+    assert checkpoint_mod.load(ck, fresh) is None and fresh.time == 0.0
+    assert "unreadable" in caplog.text
+
+
+def test_uninterrupted_run_with_checkpoints_matches_one_without(reference, tmp_path):
+    _, ref = reference
+    out = runner.run(resolve(SCENE), checkpoint=tmp_path / "ck.npz", checkpoint_interval=1e-9)
+    assert (tmp_path / "ck.npz").exists()
+    from sphsand import record
+
+    assert_same_bits(ref, record.build(out))
