@@ -1,6 +1,6 @@
 # sphsand study pipeline. Select a study with --configfile studies/<name>.yaml (make study
 # STUDY=<name>); the default is studies/quick.yaml.
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
@@ -8,9 +8,6 @@ min_version("9.0")
 if not config:  # no --configfile: the default study (a default configfile would leak its keys)
 
     configfile: "studies/quick.yaml"
-
-
-validate(config, "workflow/schemas/study.schema.yaml")
 
 
 include: "workflow/rules/common.smk"

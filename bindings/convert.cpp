@@ -55,6 +55,7 @@ Numerics numerics(const py::dict& d) {
   n.cfl = num(d, "cfl");
   n.force_factor = num(d, "force_factor");
   n.max_dt = num_or(d, "max_dt", std::numeric_limits<Real>::infinity());
+  n.time_step = num_or(d, "time_step", 0.0);
   n.viscosity_alpha = num(d, "viscosity_alpha");
   n.viscosity_beta = num(d, "viscosity_beta");
   n.artificial_stress = need(d, "artificial_stress").cast<bool>();

@@ -67,6 +67,9 @@ def main(argv: list[str] | None = None) -> int:
     except runner.Terminated as exc:
         print(f"sphsand: {exc}; run again to resume from {checkpoint}", file=sys.stderr)
         return 143
+    except ConfigError as exc:  # found when the engine is built (e.g. a fixed time step above the stable one)
+        print(f"sphsand: invalid scene: {exc}", file=sys.stderr)
+        return 2
     io.write_netcdf(record.build(outcome), args.out)
     if checkpoint:
         Path(checkpoint).unlink(missing_ok=True)

@@ -73,7 +73,15 @@ def resolve_material(config: dict) -> dict:
     return {"name": name, "density": float(density), "parameters": params}
 
 
-def _lattice(lower, upper, dx, where: str) -> np.ndarray:
+def _check_output_times(config: dict) -> None:
+    t_end = config["run"]["t_end"]
+    late = [t for t in config["output"]["snapshots"] if t > t_end]
+    if late:
+        raise ConfigError(f"scene: output.snapshots = {late} lie after run.t_end = {t_end:g} s, so they would "
+                          "never be written; allowed: snapshot times in [0, run.t_end]")
+
+
+def _lattice(lower, upper, dx, where: str, max_particles: int | None = None) -> np.ndarray:
     lower, upper = np.asarray(lower, float), np.asarray(upper, float)
     counts = np.rint((upper - lower) / dx).astype(int)
     if np.any(upper <= lower):
@@ -82,6 +90,13 @@ def _lattice(lower, upper, dx, where: str) -> np.ndarray:
         raise ConfigError(
             f"scene: spacing = {dx} is larger than {where} (size {(upper - lower).tolist()}); "
             "allowed: spacing <= the smallest body size"
+        )
+    n = int(np.prod(counts.astype(float)))
+    if max_particles is not None and n > max_particles:
+        raise ConfigError(
+            f"scene: spacing = {dx} gives {n:,} particles in {where}, more than numerics.max_particles = "
+            f"{max_particles:,} (memory: about 1.5 kB per particle in 2D, 6 kB in 3D); allowed: a coarser "
+            "spacing, or raise numerics.max_particles"
         )
     axes = [lower[d] + (np.arange(counts[d]) + 0.5) * dx for d in range(len(lower))]
     grid = np.meshgrid(*axes, indexing="ij")
@@ -152,6 +167,7 @@ def resolve(source) -> ResolvedScene:
     material = resolve_material(config)
     gravity = _vector(config.get("gravity", [0.0] * (dim - 1) + [-9.81]), dim, "gravity")
 
+    limit = int(config["numerics"]["max_particles"])
     blocks, velocities = [], []
     for k, body in enumerate(config["bodies"]):
         if "disc" in body:
@@ -160,12 +176,12 @@ def resolve(source) -> ResolvedScene:
             c = np.array(_vector(body["disc"]["centre"], dim, f"bodies[{k}].disc.centre"))
             r = float(body["disc"]["radius"])
             lo, hi = (c - r).tolist(), (c + r).tolist()
-            x = _lattice(lo, hi, dx, f"bodies[{k}].disc")
+            x = _lattice(lo, hi, dx, f"bodies[{k}].disc", limit)
             x = x[np.sum((x - c) ** 2, axis=1) <= r * r]
         else:
             lo = _vector(body["box"]["lower"], dim, f"bodies[{k}].box.lower")
             hi = _vector(body["box"]["upper"], dim, f"bodies[{k}].box.upper")
-            x = _lattice(lo, hi, dx, f"bodies[{k}].box")
+            x = _lattice(lo, hi, dx, f"bodies[{k}].box", limit)
         v = np.zeros_like(x)
         if "velocity" in body:
             v += np.array(_vector(body["velocity"], dim, f"bodies[{k}].velocity"))
@@ -178,6 +194,10 @@ def resolve(source) -> ResolvedScene:
             v[:, 1] += w * (x[:, 0] - c[0])
         blocks.append(x)
         velocities.append(v)
+    if sum(len(b) for b in blocks) > limit:
+        raise ConfigError(f"scene: the bodies hold {sum(len(b) for b in blocks):,} particles, more than "
+                          f"numerics.max_particles = {limit:,}; allowed: a coarser spacing, or raise numerics.max_particles")
+    _check_output_times(config)
     positions = np.ascontiguousarray(np.concatenate(blocks))
     vel = np.ascontiguousarray(np.concatenate(velocities))
     walls = _walls(config, dim)
@@ -204,8 +224,17 @@ def resolve(source) -> ResolvedScene:
                 )
 
     numerics = dict(config["numerics"])
-    if "threads" in numerics:
-        numerics.pop("threads")
+    given = raw.get("numerics", {}) if isinstance(raw.get("numerics"), dict) else {}
+    if numerics.get("time_step") is not None:
+        clash = [k for k in ("cfl", "force_factor", "max_dt") if k in given]
+        if clash:
+            raise ConfigError(f"scene: numerics.time_step = {numerics['time_step']} (a fixed step) contradicts "
+                              f"numerics.{clash[0]} = {given[clash[0]]} (a control of the adaptive step); "
+                              "allowed: one of the two")
+    else:
+        numerics.pop("time_step", None)
+    for key in ("threads", "max_particles"):  # Python-side only
+        numerics.pop(key, None)
     engine = {
         "spacing": dx, "density": material["density"], "gravity": gravity,
         "domain": {"lower": lower, "upper": upper},

@@ -81,6 +81,10 @@ def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
             "tolerance": tol, "steps": sim.steps}
 
 
+class GeostaticError(RuntimeError):
+    """The geostatic stage did not come to rest: the released state would not be in equilibrium."""
+
+
 class Terminated(Exception):
     """Raised (from a SIGTERM handler, see :func:`terminate_on_sigterm`) to stop a run; the runner
     writes a checkpoint of the current step before letting it propagate."""
@@ -133,8 +137,14 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     try:
         if not resumed:
             if "geostatic" in run_cfg:
-                state["geostatic"] = _geostatic(sim, run_cfg["geostatic"], progress)
-                log.info("geostatic stage: %s", state["geostatic"])
+                geo = state["geostatic"] = _geostatic(sim, run_cfg["geostatic"], progress)
+                log.info("geostatic stage: %s", geo)
+                if not geo["converged"]:
+                    raise GeostaticError(
+                        f"step {sim.steps}: the geostatic stage did not come to rest within run.geostatic.max_time = "
+                        f"{run_cfg['geostatic']['max_time']:g} s (kinetic energy {geo['kinetic_energy']:.3g} J, "
+                        f"tolerance {geo['tolerance']:.3g} J): the release would start out of equilibrium; "
+                        "a time step above the stable one, or raise max_time / kinetic_tolerance")
             series.add(0.0, **probe(sim))
             if 0.0 in cfg["output"]["snapshots"]:
                 snapshots.append(probes_mod.snapshot(sim))
@@ -180,7 +190,7 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     except Exception as exc:  # guard errors and anything numerical: recorded, not lost
         from . import _core
 
-        if isinstance(exc, (_core.GuardError, probes_mod.EnergyGrowthError, FloatingPointError)):
+        if isinstance(exc, (_core.GuardError, probes_mod.EnergyGrowthError, GeostaticError, FloatingPointError)):
             failed, error, stop_reason = True, str(exc), "failed"
             log.error("run failed: %s", exc)
         else:

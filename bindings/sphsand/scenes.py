@@ -115,6 +115,9 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         mu_base = col.get("base_friction", mu_default)
         mu_wall = col.get("wall_friction", mu_default)
         gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
+        if gate["mode"] == "remove" and "speed" in col.get("gate", {}):
+            raise ConfigError(f"scene: column.gate.speed = {col['gate']['speed']} contradicts column.gate.mode = "
+                              "'remove' (the gate is removed at once); allowed: speed with mode 'lift' or 'slide'")
     else:
         if "column" in raw:
             raise ConfigError("scene: column block given with scene = 'channel'; allowed: channel")
@@ -183,7 +186,7 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
 
     mat = resolve_material(config)
     box = body["box"]
-    positions = _lattice(box["lower"], box["upper"], dx, "the column")
+    positions = _lattice(box["lower"], box["upper"], dx, "the column", config["numerics"]["max_particles"])
     stresses = _geostatic_stress(positions, height, mat["density"], g, _k0(config))
     extras = {"geometry": {"back_x": 0.0, "base_z": 0.0, "di": di, "hi": hi, "kind": kind},
               "stresses": stresses}

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from .config import ConfigError
 from .resolve import ResolvedScene, resolve
 
 VIEWS = ("position", "velocity", "acceleration", "stress", "density", "mass", "state", "wave_speed", "id")
@@ -27,7 +28,10 @@ class Simulation:
             _core.set_num_threads(int(threads))
         self.threads = _core.max_threads()
         engine_class = _core.Simulation2D if self.scene.dimension == 2 else _core.Simulation3D
-        self.engine = engine_class(self.scene.engine)
+        try:
+            self.engine = engine_class(self.scene.engine)
+        except _core.GuardError as exc:  # the initial state fails a guard: the input is at fault
+            raise ConfigError(f"scene: the initial state is not admissible: {exc}") from None
         self.initial_kinetic_energy = self.engine.kinetic_energy()
 
     # ---- time -----------------------------------------------------------------------------

@@ -54,9 +54,11 @@ def grid_scene(study: dict, a: float, e0: float) -> dict:
     return scene
 
 
-def load_study(source) -> dict:
+def load_study(source, schema: str | Path | None = None) -> dict:
+    """Validates a study (path or mapping) and every grid point's scene; returns it with defaults
+    filled. `schema`: the study schema file (default: found from the working directory)."""
     study = read_yaml(source, what="study") if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
-    schema = study_schema()
+    schema = study_schema(schema)
     validate(study, schema=schema, what="study")
     study = fill_defaults(study, schema)
     for a in study["grid"]["aspect_ratio"]:

@@ -382,6 +382,24 @@ Real Simulation<D>::stable_dt() const {
   const Real signal = reduce_max(0, p_.n_soil, 0.0, [&](std::ptrdiff_t i) {
     return p_.wave_speed[i] + p_.velocity.row(i).norm();
   });
+  const Real fixed = spec_.numerics.time_step;
+  if (fixed > 0) {
+    // the acoustic (Courant) limit of the leapfrog with the SPH operator: dt <= h / (c + |v|);
+    // above it the scheme amplifies the shortest waves (measured: README, Numerical stability)
+    if (signal > 0 && fixed > h_ / signal) {
+      std::ptrdiff_t worst = 0;
+      for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i)
+        if (p_.wave_speed[i] + p_.velocity.row(i).norm() == signal) { worst = i; break; }
+      std::ostringstream msg;
+      msg << "step " << steps_ << ", t = " << time_ << " s: particle " << p_.id[worst]
+          << ": the fixed time step numerics.time_step = " << fixed
+          << " s exceeds the stable time step h / (c + |v|) = " << h_ / signal << " s (c = "
+          << p_.wave_speed[worst] << " m/s, |v| = " << p_.velocity.row(worst).norm()
+          << " m/s); allowed: time_step <= " << h_ / signal << " s, or the adaptive step";
+      throw GuardError(msg.str());
+    }
+    return fixed;
+  }
   const Real amax = reduce_max(0, p_.n_soil, 0.0, [&](std::ptrdiff_t i) {
     return p_.acceleration.row(i).norm();
   });

@@ -212,6 +212,7 @@ $defs:
       cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
       force_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25}
       max_dt: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "upper bound of dt (s)"}
+      time_step: {type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null, description: "fixed time step (s) instead of the adaptive one (cfl, force_factor, max_dt); checked every step against the acoustic limit h/(c+|v|): the run stops (refused at the start) when it exceeds it"}
       viscosity_alpha: {type: number, minimum: 0, maximum: 10, default: 0.1}
       viscosity_beta: {type: number, minimum: 0, maximum: 10, default: 0.0}
       artificial_stress: {type: boolean, default: false}
@@ -220,6 +221,7 @@ $defs:
       gradient_correction: {type: boolean, default: true, description: "Bonet & Lok (1999) corrected velocity gradient (objective under rigid rotation near free surfaces)"}
       damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
       sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 10}
+      max_particles: {type: integer, minimum: 1, maximum: 1000000000, default: 5000000, description: "refuse scenes with more material particles (a guard against a mistyped spacing exhausting memory)"}
       threads: {type: integer, minimum: 0, maximum: 1024, default: 0, description: "OpenMP threads, 0 = environment default"}
 
   run:

@@ -19,6 +19,9 @@ struct Numerics {
   Real cfl = 0.2;                 ///< dt = cfl h / max(c_i + |v_i|)
   Real force_factor = 0.25;       ///< dt <= force_factor sqrt(h / max|a_i|)
   Real max_dt = std::numeric_limits<Real>::infinity();
+  /// Fixed time step (s); 0 = adaptive. A fixed step is checked every step against the
+  /// acoustic stability limit h / max(c_i + |v_i|) and the run stops when it exceeds it.
+  Real time_step = 0.0;
   Real viscosity_alpha = 0.1;     ///< Monaghan artificial viscosity, linear term
   Real viscosity_beta = 0.0;      ///< quadratic term
   bool artificial_stress = false; ///< Gray, Monaghan & Swift (2001)
