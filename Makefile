@@ -6,7 +6,7 @@ STUDY   ?= quick
 CORES   ?= 2
 SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not -name '*.pyc' 2>/dev/null)
 
-.PHONY: install dev test test-slow study bench clean
+.PHONY: install dev test test-slow study bench bench-peer clean
 
 install: $(VENV)/.installed
 
@@ -37,6 +37,17 @@ study: install
 
 bench: install
 	$(PY) benchmarks/bench_engine.py
+
+# PySPH 1.0b2 from PyPI in its own venv (builds from source, about 10 minutes the first time),
+# then the colliding rings timed in both codes in the same run (benchmarks/bench_peer.py)
+PYSPH_VENV ?= .venv-pysph
+$(PYSPH_VENV)/.installed:
+	$(PYTHON) -m venv $(PYSPH_VENV)
+	$(PYSPH_VENV)/bin/python -m pip install -q "pysph==1.0b2"
+	touch $@
+
+bench-peer: install $(PYSPH_VENV)/.installed
+	$(PY) benchmarks/bench_peer.py --pysph $(PYSPH_VENV)/bin/python
 
 clean:
 	rm -rf build results .snakemake

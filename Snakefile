@@ -21,9 +21,13 @@ CHANNEL = STUDY["scene"].get("scene") == "channel"
 
 rule all:
     input:
-        f"{RESULTS}/collapse.nc",
-        f"{RESULTS}/lube_deviation.csv",
-        f"{RESULTS}/figures/fig13_14_time_series.png",
-        f"{RESULTS}/figures/fig12_final_deposits.png",
-        f"{RESULTS}/figures/fig10_plastic_strain.png",
-        f"{RESULTS}/figures/fig5_channel.png" if CHANNEL else f"{RESULTS}/figures/fig11_final_runout_height.png",
+        [f"{RESULTS}/collapse.nc", f"{RESULTS}/convergence.csv", f"{RESULTS}/figures/pareto.png"]
+        if VARIANTS
+        else [
+            f"{RESULTS}/collapse.nc",
+            f"{RESULTS}/lube_deviation.csv",
+            f"{RESULTS}/figures/fig13_14_time_series.png",
+            f"{RESULTS}/figures/fig12_final_deposits.png",
+            f"{RESULTS}/figures/fig10_plastic_strain.png",
+            f"{RESULTS}/figures/fig5_channel.png" if CHANNEL else f"{RESULTS}/figures/fig11_final_runout_height.png",
+        ],

@@ -1,7 +1,10 @@
-"""Engine throughput benchmark (`make bench`): particle-steps per second of 2D collapse columns
-on 1 and 2 threads, median of repeated runs. Prints a table and writes results/bench/bench.json.
+"""Engine throughput benchmark (`make bench`): particle-steps and pair visits per second of the
+2D SIMSAND column (e0 = 0.95) at about 2,500 / 10,000 / 40,000 particles and the 2D
+Drucker-Prager column at 10,000, on 1 and 2 threads, median of repeated runs, with the wall time
+split by phase (neighbour search, velocity gradient, stress update, forces, integration; timed
+inside the engine's step). Prints a table and writes results/bench/bench.json.
 
-    python benchmarks/bench_engine.py [--repeats 5] [--steps 200] [--quick]
+    python benchmarks/bench_engine.py [--repeats 5] [--steps 100] [--quick]
 """
 
 from __future__ import annotations
@@ -23,20 +26,16 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def column_scene(model: str, n_target: int) -> dict:
-    """A column of basal length 0.2 m and height 0.1 m (a = 0.5) with about n_target particles,
-    against a back wall on a rough base (Coulomb, mu = 0.28)."""
-    dx = float(np.sqrt(0.2 * 0.1 / n_target))
+    """The 2D column template (a = 2, di = 0.1 m: back wall, rough base, gate removed at t = 0,
+    K0 geostatic stresses) with about n_target particles; SIMSAND at e0 = 0.95 or the
+    Drucker-Prager aluminium bars of Bui et al. (2008)."""
+    dx = float(np.sqrt(0.1 * 0.2 / n_target))
     material = ({"model": "drucker_prager", "set": "bui2008_aluminium"} if model == "drucker_prager"
                 else {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}})
-    return {
-        "spacing": dx, "material": material,
-        "domain": {"lower": [-0.05, -0.05], "upper": [0.8, 0.3]},
-        "bodies": [{"box": {"lower": [0.0, 0.0], "upper": [0.2, 0.1]}}],
-        "walls": [
-            {"name": "base", "normal": [0, 1], "span": [[-0.02, 0.0], [0.75, 0.0]], "friction": 0.28},
-            {"name": "back", "normal": [1, 0], "span": [[0.0, 0.0], [0.0, 0.2]], "friction": 0.28},
-        ],
-    }
+    return {"scene": "column", "spacing": dx, "material": material, "column": {"aspect_ratio": 2.0}}
+
+
+PHASES = ("neighbours", "velocity_gradient", "stress_update", "forces", "integration")
 
 
 def measure(scene: dict, threads: int, steps: int, repeats: int) -> dict:
@@ -44,16 +43,26 @@ def measure(scene: dict, threads: int, steps: int, repeats: int) -> dict:
     sim = Simulation(scene)
     for _ in range(20):  # warm-up: first neighbour lists, caches, the collapse starts
         sim.step()
-    rates = []
+    rates, pair_rates, phases = [], [], []
     for _ in range(repeats):
+        sim.engine.reset_phase_times()
+        pairs = 0
         t0 = time.perf_counter()
         for _ in range(steps):
             sim.step()
-        rates.append(sim.n_material * steps / (time.perf_counter() - t0))
+            pairs += sim.engine.n_pairs
+        elapsed = time.perf_counter() - t0
+        rates.append(sim.n_material * steps / elapsed)
+        pair_rates.append(pairs / elapsed)
+        pt = sim.engine.phase_times()
+        phases.append({k: pt[k] / elapsed for k in PHASES})
+    k_med = int(np.argsort(rates)[len(rates) // 2])
     return {"threads": threads, "particles": sim.n_material, "pairs": sim.engine.n_pairs,
-            "steps_per_repeat": steps, "repeats": repeats,
+            "spacing": scene["spacing"], "steps_per_repeat": steps, "repeats": repeats,
             "particle_steps_per_s_median": statistics.median(rates),
-            "particle_steps_per_s_all": rates}
+            "pair_visits_per_s_median": statistics.median(pair_rates),
+            "particle_steps_per_s_all": rates,
+            "phase_fractions_of_median_repeat": phases[k_med]}
 
 
 def machine() -> dict:
@@ -69,20 +78,25 @@ def machine() -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--quick", action="store_true", help="small sizes (smoke test)")
     args = ap.parse_args(argv)
-    cases = ([("drucker_prager", 10_000), ("simsand", 10_000)] if not args.quick
-             else [("drucker_prager", 1_000)])
+    cases = ([("simsand", 2_500), ("simsand", 10_000), ("simsand", 40_000), ("drucker_prager", 10_000)]
+             if not args.quick else [("simsand", 1_000)])
     results = []
+    print(f"{'case':<24} {'N':>6} {'thr':>3} {'Mps/s':>7} {'Mpairs/s':>8}  "
+          + " ".join(f"{p[:10]:>10}" for p in PHASES))
     for model, n in cases:
         for threads in (1, 2):
             r = measure(column_scene(model, n), threads, args.steps, args.repeats)
             r.update({"case": f"2D {model} column", "model": model})
             results.append(r)
-            print(f"{r['case']:<28} N={r['particles']:>6} threads={threads}  "
-                  f"{r['particle_steps_per_s_median'] / 1e6:6.3f} M particle-steps/s (median of {args.repeats})",
+            ph = r["phase_fractions_of_median_repeat"]
+            print(f"{r['case']:<24} {r['particles']:>6} {threads:>3} {r['particle_steps_per_s_median'] / 1e6:7.3f} "
+                  f"{r['pair_visits_per_s_median'] / 1e6:8.2f}  " + " ".join(f"{100 * ph[p]:9.1f}%" for p in PHASES),
                   flush=True)
+    print(f"Mps/s: 10^6 particle-steps per second, median of {args.repeats} repeats of {args.steps} steps; "
+          "Mpairs/s: 10^6 pair visits (pair-list entries per step) per second; phases: share of the wall time")
     out = ROOT / "results" / "bench" / "bench.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     payload = {"command": " ".join([Path(sys.executable).name] + sys.argv), "machine": machine(), "results": results}

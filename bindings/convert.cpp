@@ -62,6 +62,7 @@ Numerics numerics(const py::dict& d) {
   n.artificial_stress_epsilon = num(d, "artificial_stress_epsilon");
   n.artificial_stress_exponent = num(d, "artificial_stress_exponent");
   n.gradient_correction = need(d, "gradient_correction").cast<bool>();
+  n.correction_floor = num_or(d, "correction_floor", 0.2);
   n.damping = num(d, "damping");
   n.sort_interval = static_cast<int>(num(d, "sort_interval"));
   return n;

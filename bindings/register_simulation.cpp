@@ -121,6 +121,18 @@ void register_dim(py::module_& m, const char* name) {
       .def("velocity_gradient", [](Sim& s) { return s.velocity_gradient(); })
       .def("zero_velocities", &Sim::zero_velocities)
       .def("set_damping", &Sim::set_damping)
+      .def("phase_times", [](const Sim& s) {
+        const auto& t = s.phase_times();
+        py::dict d;
+        d["neighbours"] = t.neighbours;
+        d["forces"] = t.forces;
+        d["velocity_gradient"] = t.velocity_gradient;
+        d["stress_update"] = t.stress_update;
+        d["integration"] = t.integration;
+        d["steps"] = t.steps;
+        return d;
+      })
+      .def("reset_phase_times", &Sim::reset_phase_times)
       // live field views: def_views above
       .def_property_readonly("wall_position", [](const Sim& s) {
         const auto& p = s.particles();

@@ -177,7 +177,11 @@ def resolve(source) -> ResolvedScene:
             r = float(body["disc"]["radius"])
             lo, hi = (c - r).tolist(), (c + r).tolist()
             x = _lattice(lo, hi, dx, f"bodies[{k}].disc", limit)
-            x = x[np.sum((x - c) ** 2, axis=1) <= r * r]
+            r_in = float(body["disc"].get("inner_radius", 0.0))
+            if r_in >= r:
+                raise ConfigError(f"scene: bodies[{k}].disc.inner_radius = {r_in} must be below radius = {r}")
+            d2 = np.sum((x - c) ** 2, axis=1)
+            x = x[(d2 <= r * r) & (d2 >= r_in * r_in)]
         else:
             lo = _vector(body["box"]["lower"], dim, f"bodies[{k}].box.lower")
             hi = _vector(body["box"]["upper"], dim, f"bodies[{k}].box.upper")

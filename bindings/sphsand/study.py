@@ -35,13 +35,37 @@ def study_schema(path: str | Path | None = None) -> dict:
     raise ConfigError("study schema workflow/schemas/study.schema.yaml not found (run from the repository)")
 
 
-def point_label(a: float, e0: float) -> str:
-    return f"a{a:g}_e{e0:g}"
+def point_label(a: float, e0: float, variant: str | None = None) -> str:
+    return f"a{a:g}_e{e0:g}" + (f"_{variant}" if variant else "")
 
 
-def grid_scene(study: dict, a: float, e0: float) -> dict:
+def variant_names(study: dict) -> list:
+    """The study's variants, or [None] when it has none."""
+    return [v["name"] for v in study.get("variants", [])] or [None]
+
+
+def grid_points(study: dict) -> dict:
+    """{label: (a, e0, variant)} of every run of the study (variant None without variants)."""
+    points = {}
+    for variant in study.get("variants", [None]):
+        name = variant["name"] if variant else None
+        aspect = variant.get("aspect_ratio", study["grid"]["aspect_ratio"]) if variant else study["grid"]["aspect_ratio"]
+        for a in aspect:
+            for e0 in study["grid"]["e0"]:
+                points[point_label(a, e0, name)] = (float(a), float(e0), name)
+    return points
+
+
+def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> dict:
     scene = copy.deepcopy(study["scene"])
-    scene.setdefault("name", f"{study['name']}_{point_label(a, e0)}")
+    scene.setdefault("name", f"{study['name']}_{point_label(a, e0, variant)}")
+    if variant is not None:
+        v = next(x for x in study["variants"] if x["name"] == variant)
+        for key in ("spacing", "dimension"):
+            if key in v:
+                scene[key] = v[key]
+        if "numerics" in v:
+            scene["numerics"] = {**scene.get("numerics", {}), **v["numerics"]}
     if scene.get("scene", "column") == "column":
         scene["scene"] = "column"
         scene.setdefault("column", {})["aspect_ratio"] = float(a)
@@ -54,6 +78,19 @@ def grid_scene(study: dict, a: float, e0: float) -> dict:
     return scene
 
 
+def reference_variant(study: dict, a: float | None = None) -> str | None:
+    """The variant the others are compared with at aspect ratio a: reference_variant if given,
+    else the finest spacing among the variants that run at a and change only the spacing."""
+    if not study.get("variants"):
+        return None
+    if "reference_variant" in study:
+        return study["reference_variant"]
+    plain = [v for v in study["variants"] if set(v) <= {"name", "description", "spacing", "aspect_ratio"}
+             and (a is None or a in v.get("aspect_ratio", study["grid"]["aspect_ratio"]))]
+    plain = plain or study["variants"]
+    return min(plain, key=lambda v: v.get("spacing", study["scene"].get("spacing", 1.0)))["name"]
+
+
 def load_study(source, schema: str | Path | None = None) -> dict:
     """Validates a study (path or mapping) and every grid point's scene; returns it with defaults
     filled. `schema`: the study schema file (default: found from the working directory)."""
@@ -61,25 +98,38 @@ def load_study(source, schema: str | Path | None = None) -> dict:
     schema = study_schema(schema)
     validate(study, schema=schema, what="study")
     study = fill_defaults(study, schema)
-    for a in study["grid"]["aspect_ratio"]:
-        for e0 in study["grid"]["e0"]:
-            try:
-                resolve(grid_scene(study, a, e0))
-            except ConfigError as exc:
-                raise ConfigError(f"study {study['name']}: grid point a = {a:g}, e0 = {e0:g}: {exc}") from None
+    names = [v["name"] for v in study.get("variants", [])]
+    if len(set(names)) != len(names):
+        raise ConfigError(f"study: variants have repeated names {names}; allowed: unique names")
+    if "reference_variant" in study and study["reference_variant"] not in names:
+        raise ConfigError(f"study: reference_variant = {study['reference_variant']!r} is not a variant; "
+                          f"allowed: {', '.join(names) or 'none (the study has no variants)'}")
+    for v in study.get("variants", []):
+        extra = [a for a in v.get("aspect_ratio", []) if a not in study["grid"]["aspect_ratio"]]
+        if extra:
+            raise ConfigError(f"study: variants[{v['name']}].aspect_ratio {extra} not in grid.aspect_ratio; "
+                              f"allowed: {study['grid']['aspect_ratio']}")
+    for label, (a, e0, variant) in grid_points(study).items():
+        try:
+            resolve(grid_scene(study, a, e0, variant))
+        except ConfigError as exc:
+            where = f"a = {a:g}, e0 = {e0:g}" + (f", variant {variant}" if variant else "")
+            raise ConfigError(f"study {study['name']}: grid point {where}: {exc}") from None
     return study
 
 
 def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | None = None,
-              checkpoint: str | Path | None = None) -> xr.Dataset:
+              checkpoint: str | Path | None = None, variant: str | None = None) -> xr.Dataset:
     """Runs one grid point; the record is written atomically and marked failed on a guard.
     With `checkpoint`, the run is checkpointed (and resumed from a matching checkpoint); the
     checkpoint is removed once the record is written."""
-    scene = resolve(grid_scene(study, a, e0))
+    scene = resolve(grid_scene(study, a, e0, variant))
     outcome = runner.run(scene, threads=threads or study["threads"], checkpoint=checkpoint)
     ds = record.build(outcome)
     ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
-    ds.attrs["grid_point"] = point_label(a, e0)
+    if variant is not None:
+        ds = ds.expand_dims(variant=[variant])
+    ds.attrs["grid_point"] = point_label(a, e0, variant)
     io.write_netcdf(ds, out)
     if checkpoint:
         Path(checkpoint).unlink(missing_ok=True)
@@ -98,51 +148,59 @@ def _series_on_grid(ds: xr.Dataset, name: str, t: np.ndarray) -> np.ndarray:
 
 
 def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
+    """results/<study>/collapse.nc: dims (aspect_ratio, e0, t), with a leading `variant` dim when
+    the study has variants (points a variant skips are 'missing' with NaN values)."""
+    v_vals = variant_names(study)
     a_vals = sorted(float(a) for a in study["grid"]["aspect_ratio"])
     e_vals = sorted(float(e) for e in study["grid"]["e0"])
     t = np.linspace(0.0, float(study["t_max"]), int(study["t_samples"]))
-    shape = (len(a_vals), len(e_vals))
-    runout = np.full(shape + (t.size,), np.nan)
-    height = np.full(shape + (t.size,), np.nan)
-    kinetic = np.full(shape + (t.size,), np.nan)
+    shape = (len(v_vals), len(a_vals), len(e_vals))
+    series = {k: np.full(shape + (t.size,), np.nan) for k in ("runout", "height", "kinetic_energy")}
     finals = {k: np.full(shape, np.nan) for k in ("runout_final", "height_final")}
     meta_f = {k: np.full(shape, np.nan) for k in ("spacing", "wall_time", "tc")}
-    meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed")}
+    meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed", "dimension")}
     reason = np.full(shape, "missing", dtype=object)
     error = np.full(shape, "", dtype=object)
     seen = set()
     for path in paths:
         ds = io.open_record(path)
+        variant = str(ds["variant"].values[0]) if "variant" in ds.dims else None
         a, e0 = float(ds["aspect_ratio"].values[0]), float(ds["e0"].values[0])
-        i, j = a_vals.index(a), e_vals.index(e0)
-        seen.add((i, j))
-        run = ds.isel(aspect_ratio=0, e0=0)
+        key = (v_vals.index(variant), a_vals.index(a), e_vals.index(e0))
+        seen.add(key)
+        run = ds.isel(aspect_ratio=0, e0=0, **({"variant": 0} if variant is not None else {}))
         failed = int(ds.attrs["failed"])
-        for name, arr in (("runout", runout), ("height", height), ("kinetic_energy", kinetic)):
-            arr[i, j] = _series_on_grid(run, name, t)
+        for name, arr in series.items():
+            arr[key] = _series_on_grid(run, name, t)
         if not failed:
-            finals["runout_final"][i, j] = float(run["runout_final"])
-            finals["height_final"][i, j] = float(run["height_final"])
+            finals["runout_final"][key] = float(run["runout_final"])
+            finals["height_final"][key] = float(run["height_final"])
         scene = json.loads(ds.attrs["scene"])
-        meta_f["spacing"][i, j] = scene["spacing"]
-        meta_f["wall_time"][i, j] = float(ds.attrs["wall_time"])
-        meta_f["tc"][i, j] = float(run["tc"])
-        meta_i["particles"][i, j] = int(ds.attrs["n_particles"])
-        meta_i["steps"][i, j] = int(ds.attrs["steps"])
-        meta_i["threads"][i, j] = int(ds.attrs["threads"])
-        meta_i["failed"][i, j] = failed
-        reason[i, j] = ds.attrs["stop_reason"]
-        error[i, j] = ds.attrs.get("error", "")
-    dims3, dims2 = ("aspect_ratio", "e0", "t"), ("aspect_ratio", "e0")
+        meta_f["spacing"][key] = scene["spacing"]
+        meta_f["wall_time"][key] = float(ds.attrs["wall_time"])
+        meta_f["tc"][key] = float(run["tc"])
+        meta_i["particles"][key] = int(ds.attrs["n_particles"])
+        meta_i["steps"][key] = int(ds.attrs["steps"])
+        meta_i["threads"][key] = int(ds.attrs["threads"])
+        meta_i["failed"][key] = failed
+        meta_i["dimension"][key] = int(scene.get("dimension", 2))
+        reason[key] = ds.attrs["stop_reason"]
+        error[key] = ds.attrs.get("error", "")
+    expected = {(v_vals.index(v), a_vals.index(a), e_vals.index(e)) for a, e, v in grid_points(study).values()}
+    for key in np.ndindex(*shape):
+        if key not in expected:
+            reason[key] = "not_in_study"  # a variant restricted to some aspect ratios
+    dims3, dims2 = ("variant", "aspect_ratio", "e0", "t"), ("variant", "aspect_ratio", "e0")
     coords = {
+        "variant": ("variant", np.array([v or "" for v in v_vals], dtype=str), {"long_name": "numerics variant"}),
         "aspect_ratio": ("aspect_ratio", np.array(a_vals), {"units": "1", "long_name": "initial aspect ratio hi/di"}),
         "e0": ("e0", np.array(e_vals), {"units": "1", "long_name": "initial void ratio"}),
         "t": ("t", t, {"units": "1", "long_name": "normalized time t/tc"}),
     }
     out_ds = xr.Dataset(coords=coords)
-    out_ds["runout"] = (dims3, runout, {"units": "1", "long_name": "normalized runout (d - di)/di"})
-    out_ds["height"] = (dims3, height, {"units": "1", "long_name": "normalized deposit height h/di"})
-    out_ds["kinetic_energy"] = (dims3, kinetic, {"units": "J", "long_name": "kinetic energy (per metre in 2D)"})
+    out_ds["runout"] = (dims3, series["runout"], {"units": "1", "long_name": "normalized runout (d - di)/di"})
+    out_ds["height"] = (dims3, series["height"], {"units": "1", "long_name": "normalized deposit height h/di"})
+    out_ds["kinetic_energy"] = (dims3, series["kinetic_energy"], {"units": "J", "long_name": "kinetic energy (per metre in 2D)"})
     out_ds["runout_final"] = (dims2, finals["runout_final"], {"units": "1", "long_name": "final normalized runout"})
     out_ds["height_final"] = (dims2, finals["height_final"], {"units": "1", "long_name": "final normalized deposit height"})
     out_ds["runout_lube"] = ("aspect_ratio", [lube_runout(a) for a in a_vals],
@@ -153,25 +211,33 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     out_ds["wall_time"] = (dims2, meta_f["wall_time"], {"units": "s", "long_name": "wall time of the run"})
     out_ds["tc"] = (dims2, meta_f["tc"], {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
     for k, long_name in (("particles", "material particles"), ("steps", "time steps"),
-                         ("threads", "OpenMP threads"), ("failed", "1 if the run failed a guard")):
+                         ("threads", "OpenMP threads"), ("failed", "1 if the run failed a guard"),
+                         ("dimension", "2 (plane strain) or 3")):
         out_ds[k] = (dims2, meta_i[k], {"units": "1", "long_name": long_name})
-    out_ds["stop_reason"] = (dims2, reason.astype(str), {"long_name": "rest, t_end, max_steps, failed or missing"})
+    out_ds["stop_reason"] = (dims2, reason.astype(str), {"long_name": "rest, t_end, max_steps, failed, missing or not_in_study"})
     out_ds["error"] = (dims2, error.astype(str), {"long_name": "failure reason of the run"})
+    if v_vals == [None]:
+        out_ds = out_ds.isel(variant=0, drop=True)
     out_ds.attrs.update({"Conventions": "CF-1.8", "title": f"sphsand study {study['name']}",
                          "source": f"sphsand {__version__}", "engine_version": _core.version,
                          "git_revision": _core.git_revision, "study": json.dumps(study, sort_keys=True)})
-    missing = [(a_vals[i], e_vals[j]) for i in range(len(a_vals)) for j in range(len(e_vals)) if (i, j) not in seen]
+    missing = [[v_vals[k], a_vals[i], e_vals[j]] if v_vals != [None] else [a_vals[i], e_vals[j]]
+               for k, i, j in sorted(expected - seen)]
     out_ds.attrs["missing_points"] = json.dumps(missing)
     io.write_netcdf(out_ds, out)
     return out_ds
 
 
 def failures(ds: xr.Dataset) -> list[str]:
-    """One line per failed or missing grid point, with its reason."""
+    """One line per failed or missing grid point, with its reason (points a variant does not
+    run are not listed)."""
     lines = []
-    for a in ds.aspect_ratio.values:
-        for e0 in ds.e0.values:
-            p = ds.sel(aspect_ratio=a, e0=e0)
-            if str(p.stop_reason.values) in ("failed", "missing"):
-                lines.append(f"a = {a:g}, e0 = {e0:g}: {p.stop_reason.values} {p.error.values}")
+    variants = [str(v) for v in ds.variant.values] if "variant" in ds.dims else [None]
+    for v in variants:
+        for a in ds.aspect_ratio.values:
+            for e0 in ds.e0.values:
+                p = ds.sel(aspect_ratio=a, e0=e0, **({"variant": v} if v is not None else {}))
+                if str(p.stop_reason.values) in ("failed", "missing"):
+                    where = f"a = {a:g}, e0 = {e0:g}" + (f", variant {v}" if v is not None else "")
+                    lines.append(f"{where}: {p.stop_reason.values} {p.error.values}")
     return lines

@@ -56,6 +56,14 @@ Simsand::Strength Simsand::strength(Real tan_phi, Real dtan_dp, Real s3) const {
   return {m0 * g, dm_ds * ds_dT * dtan_dp, m0 * dg_ds3};
 }
 
+Simsand::Moduli Simsand::moduli(Real p, Real e) const {
+  const Real pe = std::max(p, p_.min_pressure);
+  const Real log_pr = std::log(pe / p_.atmospheric_pressure);
+  const Real bulk = p_.bulk_modulus_ref * p_.atmospheric_pressure * (2.97 - e) * (2.97 - e) /
+                    (1.0 + e) * std::exp(p_.elastic_exponent * log_pr);
+  return {bulk, 3.0 * bulk * (1.0 - 2.0 * p_.poisson_ratio) / (2.0 * (1.0 + p_.poisson_ratio))};
+}
+
 Simsand::Full Simsand::evaluate_full(const Voigt6& sig, Real e, Real eps_d, bool gradients) const {
   Full out;
   SimsandPoint& r = out.point;
@@ -71,9 +79,9 @@ Simsand::Full Simsand::evaluate_full(const Voigt6& sig, Real e, Real eps_d, bool
   r.eta = r.q / pe;
   const Real pr = pe / p_.atmospheric_pressure;
   const Real log_pr = std::log(pr);
-  r.bulk = p_.bulk_modulus_ref * p_.atmospheric_pressure * (2.97 - e) * (2.97 - e) / (1.0 + e) *
-           std::exp(p_.elastic_exponent * log_pr);
-  r.shear = 3.0 * r.bulk * (1.0 - 2.0 * p_.poisson_ratio) / (2.0 * (1.0 + p_.poisson_ratio));
+  const Moduli el = moduli(r.p, e);
+  r.bulk = el.bulk;
+  r.shear = el.shear;
   const Real pr_xi = std::exp(p_.csl_xi * log_pr);
   r.e_c = p_.void_ratio_ref - p_.csl_lambda * pr_xi;
   const Real log_ratio = std::log(r.e_c / e);
@@ -123,7 +131,7 @@ Real Simsand::hardening_modulus(const Voigt6& sig, Real e, Real eps_d) const {
 }
 
 bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
-  const SimsandPoint start = evaluate(sig, e, eps_d);
+  const Moduli start = moduli(mean(sig), e);
   const Real K = start.bulk, G = start.shear;
   const Voigt6 I = identity_voigt();
   const Real dv = trace(deps);
@@ -239,7 +247,7 @@ State Simsand::initial_state(const Voigt6& stress, Real) const {
 }
 
 Real Simsand::wave_speed_point(const Voigt6& stress, const State& state, Real density) const {
-  const SimsandPoint r = evaluate(-stress, state[0], state[1]);
+  const Moduli r = moduli(-mean(stress), state[0]);
   return std::sqrt((r.bulk + 4.0 * r.shear / 3.0) / density);
 }
 

@@ -1,6 +1,7 @@
 // Simulation<D>: construction, the step, and the advance loop (see simulation.hpp).
 #include "sphsand/simulation.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -105,7 +106,7 @@ void Simulation<D>::fill_walls(bool velocity_only) {
     if (!active_[w]) return;
     const WallSpec<D>& wall = spec_.walls[p_.wall[w]];
     const Vec<D> vw = wall_velocity_[p_.wall[w]];
-    Real sum_w = 0, rho = 0, c = 0;
+    Real sum_w = 0, c = 0;
     Vec<D> v = Vec<D>::Zero();
     Voigt6 sigma = Voigt6::Zero();
     for (std::int32_t k = pairs_.offset[w]; k < pairs_.offset[w + 1]; ++k) {
@@ -114,7 +115,6 @@ void Simulation<D>::fill_walls(bool velocity_only) {
       sum_w += wk;
       v += wk * p_.v(f);
       if (!velocity_only) {
-        rho += wk * p_.density[f];
         c += wk * p_.wave_speed[f];
         // the wall does not accelerate here (prescribed constant velocity): a_wall = 0
         const Real hydro = p_.density[f] * g.dot(pairs_.dx[k]);
@@ -150,7 +150,11 @@ void Simulation<D>::fill_walls(bool velocity_only) {
         sigma = to_voigt(R * to_matrix(sigma) * R);
       }
       p_.stress.row(w) = (sigma / sum_w).transpose();
-      p_.density[w] = rho / sum_w;
+      // the dummies keep the reference density: a Shepard average would take in the low
+      // density of sparse particles at a thinning front, and sigma_w / rho_w^2 would then
+      // amplify the wall's push on them (energy-injecting ejections, README "Numerical
+      // stability"); rho_w enters sigma_w / rho_w^2, m_w / rho_w and the viscosity
+      p_.density[w] = rho0;
       p_.wave_speed[w] = c / sum_w;
     }
   });
@@ -177,6 +181,7 @@ void Simulation<D>::compute_artificial_stress() {
 template <int D>
 void Simulation<D>::compute_corrections() {
   correction_.resize(p_.n_total, D * D);
+  const Real floor2 = spec_.numerics.correction_floor * spec_.numerics.correction_floor;
   for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
     MatD<D> C = MatD<D>::Identity();
     if (active_[i] && i < p_.n_soil) {
@@ -185,8 +190,16 @@ void Simulation<D>::compute_corrections() {
         const std::int32_t j = pairs_.j[k];
         M -= (p_.mass[j] / p_.density[j]) * pairs_.grad[k] * pairs_.dx[k].transpose();
       }
-      // a particle with too few neighbours (a lone particle, a line) keeps the plain gradient
-      if (std::abs(M.determinant()) > 1e-2) C = M.inverse();
+      // The correction is applied only where the support is resolved in every direction: the
+      // smallest singular value of M at least numerics.correction_floor (M = I in the interior;
+      // 0.50 normal to a flat free surface and 0.25 at a right-angled corner, Wendland C2 at
+      // h/dx = 1.5). Elsewhere (spray, a thin front, a line of particles) M^-1 amplifies the
+      // velocity gradient by up to 1 / sigma_min while the momentum equation keeps the plain
+      // gradient: the two are no longer energy-dual and the flow gains energy (ejected front
+      // particles, README "Numerical stability").
+      Eigen::SelfAdjointEigenSolver<MatD<D>> eig;
+      eig.computeDirect(M.transpose() * M, Eigen::EigenvaluesOnly);
+      if (eig.eigenvalues()[0] >= floor2) C = M.inverse();
     }
     Eigen::Map<Eigen::Matrix<Real, D, D, Eigen::RowMajor>>(correction_.data() + D * D * i) = C;
   });
@@ -345,8 +358,19 @@ void Simulation<D>::drift() {
       Vec<D> v = p_.v(i);
       const Real vn = (v - wall_velocity_[w]).dot(wall.normal);
       if (vn < 0) {
-        p_.velocity.row(i) = (v - vn * wall.normal).transpose();
-        contact_loss_[i] += 0.5 * p_.mass[i] * (v.squaredNorm() - p_.velocity.row(i).squaredNorm());
+        // the normal impulse m |vn| that stops the particle also carries friction: Coulomb
+        // walls take up to mu |vn| of the tangential speed (relative to the wall), no-slip
+        // walls all of it. (The friction of the force loop sees only the dummies' pressure
+        // force; a particle held by this constraint instead would otherwise slide freely.)
+        Vec<D> vt = v - wall_velocity_[w] - vn * wall.normal;
+        const Real speed = vt.norm();
+        if (wall.condition == WallCondition::coulomb && speed > 0)
+          vt *= std::max(0.0, 1.0 - wall.friction * (-vn) / speed);
+        else if (wall.condition == WallCondition::no_slip)
+          vt.setZero();
+        const Vec<D> v_new = wall_velocity_[w] + vt;
+        p_.velocity.row(i) = v_new.transpose();
+        contact_loss_[i] += 0.5 * p_.mass[i] * (v.squaredNorm() - v_new.squaredNorm());
       }
     }
   });
@@ -412,17 +436,29 @@ Real Simulation<D>::stable_dt() const {
 
 template <int D>
 void Simulation<D>::step() {
+  using clock = std::chrono::steady_clock;
+  auto mark = clock::now();
+  auto lap = [&mark](double& phase) {
+    const auto now = clock::now();
+    phase += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  PhaseTimes& pt = phase_times_;
   update_walls_activity();
   build_neighbours();
+  lap(pt.neighbours);
   fill_walls(false);
   compute_forces();
+  lap(pt.forces);
   // kick: v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n
   const Real kick = 0.5 * (dt_previous_ + dt_);
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     p_.velocity.row(i) += kick * p_.acceleration.row(i);
   });
+  lap(pt.integration);
   fill_walls(true);
   compute_velocity_gradient(grad_v_);
+  lap(pt.velocity_gradient);
   // stress power with sigma^n and D^{n+1/2}, before the stress is updated
   Real internal = 0, stress = 0, viscous = 0, friction = 0, damping = 0, wall = 0;
   for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) {
@@ -435,7 +471,9 @@ void Simulation<D>::step() {
     damping -= power_damping_[i];
     wall += power_wall_[i];
   }
+  lap(pt.integration);
   update_density_and_stress(grad_v_);
+  lap(pt.stress_update);
   drift();
   ledger_.internal += dt_ * internal;
   ledger_.stress += kick * stress;
@@ -447,10 +485,14 @@ void Simulation<D>::step() {
   time_ += dt_;
   ++steps_;
   check_guards();
+  lap(pt.integration);
   model_->wave_speed_all(p_.n_soil, p_.stress.data(), p_.state.data(), p_.density.data(),
                          p_.wave_speed.data());
+  lap(pt.stress_update);
   dt_previous_ = dt_;
   dt_ = stable_dt();
+  lap(pt.integration);
+  ++pt.steps;
 }
 
 template <int D>

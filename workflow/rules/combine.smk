@@ -20,3 +20,17 @@ rule lube_table:
         f"{RESULTS}/logs/lube_table.log",
     script:
         "../scripts/lube_table.py"
+
+
+# Studies with variants (studies/convergence.yaml): each variant's final runout and height against
+# the reference variant's, with the wall time; the Pareto plot of deviation against wall time.
+rule convergence:
+    input:
+        f"{RESULTS}/collapse.nc",
+    output:
+        table=report(f"{RESULTS}/convergence.csv", category="Tables", caption="../report/convergence.rst"),
+        figure=report(f"{RESULTS}/figures/pareto.png", category="Figures", caption="../report/pareto.rst"),
+    log:
+        f"{RESULTS}/logs/convergence.log",
+    script:
+        "../scripts/convergence.py"

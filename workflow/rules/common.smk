@@ -7,12 +7,13 @@ from snakemake.exceptions import WorkflowError
 
 import sphsand
 from sphsand import ConfigError
-from sphsand.study import load_study, point_label
+from sphsand.study import grid_points, load_study
 
 try:
     STUDY = load_study(config, schema=os.path.join(workflow.basedir, "workflow/schemas/study.schema.yaml"))
 except ConfigError as exc:
     raise WorkflowError(f"invalid study: {exc}") from None
 RESULTS = f"results/{STUDY['name']}"
-POINTS = {point_label(a, e): (a, e) for a in STUDY["grid"]["aspect_ratio"] for e in STUDY["grid"]["e0"]}
+POINTS = grid_points(STUDY)  # {label: (a, e0, variant or None)}
+VARIANTS = bool(STUDY.get("variants"))
 ENGINE = f"{sphsand._core.version}+{sphsand._core.git_revision}"

@@ -28,6 +28,22 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2}
+  variants:
+    type: array
+    minItems: 1
+    description: "optional third grid axis: named overrides of the scene template (spacing, dimension, numerics), for convergence and speed-accuracy studies; every grid point runs once per variant"
+    items:
+      type: object
+      additionalProperties: false
+      required: [name]
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+        description: {type: string}
+        spacing: {type: number, exclusiveMinimum: 0, description: "particle spacing (m)"}
+        dimension: {enum: [2, 3]}
+        numerics: {type: object, description: "merged into the template's numerics (scene schema)"}
+        aspect_ratio: {type: array, minItems: 1, items: {type: number}, description: "run this variant only at these aspect ratios of the grid"}
+  reference_variant: {type: string, description: "the variant the others are compared with (the finest); default: the one with the smallest spacing"}
   threads: {type: integer, minimum: 1, maximum: 256, default: 1, description: "OpenMP threads per run"}
   mem_mb: {type: integer, minimum: 100, default: 2000}
   runtime: {type: integer, minimum: 1, default: 120, description: "minutes per run (cluster)"}

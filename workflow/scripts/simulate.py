@@ -6,18 +6,17 @@ from sphsand.study import run_point
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821
                     format="%(asctime)s %(levelname)s %(message)s")
 from sphsand import runner  # noqa: E402
-from sphsand.study import load_study, point_label  # noqa: E402
+from sphsand.study import grid_points, load_study  # noqa: E402
 
 study = load_study(snakemake.config)  # noqa: F821
-points = {point_label(a, e): (a, e) for a in study["grid"]["aspect_ratio"] for e in study["grid"]["e0"]}
-a, e0 = points[snakemake.wildcards.point]  # noqa: F821
+a, e0, variant = grid_points(study)[snakemake.wildcards.point]  # noqa: F821
 # A job killed by SIGTERM (cluster time limit, Ctrl-C of snakemake) writes a checkpoint of its
 # current step; a SIGKILLed one keeps its last periodic one. The rerun (snakemake reruns
 # incomplete jobs) resumes from it; it is removed once the record is written.
 runner.terminate_on_sigterm()
 try:
     ds = run_point(study, a, e0, snakemake.output[0], threads=snakemake.threads,  # noqa: F821
-                   checkpoint=snakemake.params.checkpoint)  # noqa: F821
+                   checkpoint=snakemake.params.checkpoint, variant=variant)  # noqa: F821
 except runner.Terminated as exc:
     logging.error("grid point %s: %s; checkpoint %s kept for the rerun", snakemake.wildcards.point, exc,  # noqa: F821
                   snakemake.params.checkpoint)  # noqa: F821

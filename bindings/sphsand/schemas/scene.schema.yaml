@@ -133,10 +133,11 @@ $defs:
         type: object
         additionalProperties: false
         required: [centre, radius]
-        description: "2D disc (lattice points within the radius)"
+        description: "2D disc (lattice points within the radius), or a ring with inner_radius"
         properties:
           centre: {$ref: "#/$defs/point"}
           radius: {type: number, exclusiveMinimum: 0}
+          inner_radius: {type: number, minimum: 0, default: 0, description: "points at distance >= inner_radius from the centre (a ring)"}
       box:
         type: object
         additionalProperties: false
@@ -219,6 +220,7 @@ $defs:
       artificial_stress_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.3}
       artificial_stress_exponent: {type: number, minimum: 1, maximum: 10, default: 4.0}
       gradient_correction: {type: boolean, default: true, description: "Bonet & Lok (1999) corrected velocity gradient (objective under rigid rotation near free surfaces)"}
+      correction_floor: {type: number, minimum: 0, maximum: 1, default: 0.2, description: "the Bonet-Lok correction applies where the smallest singular value of the moment matrix M is at least this (M = I with a full support, 0.5 at a flat free surface, 0.25 at a corner); below it the plain gradient (an ill-conditioned correction feeds energy into thin fronts and spray)"}
       damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
       sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 10}
       max_particles: {type: integer, minimum: 1, maximum: 1000000000, default: 5000000, description: "refuse scenes with more material particles (a guard against a mistyped spacing exhausting memory)"}

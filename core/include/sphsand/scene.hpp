@@ -28,6 +28,7 @@ struct Numerics {
   Real artificial_stress_epsilon = 0.3;
   Real artificial_stress_exponent = 4.0;
   bool gradient_correction = true;   ///< Bonet & Lok (1999) corrected velocity gradient
+  Real correction_floor = 0.2;       ///< smallest singular value of M for the correction
   Real damping = 0.0;             ///< viscous damping coefficient c_d (1/s): a -= c_d v
   int sort_interval = 10;         ///< re-sort material particles by cell every n steps
 };

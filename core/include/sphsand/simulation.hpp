@@ -51,6 +51,16 @@ struct EnergyLedger {
   Real contact = 0;    ///< kinetic energy removed by the rigid wall-contact constraint
 };
 
+/// Wall-clock seconds spent in each phase of step() since the last reset (benchmarks/).
+struct PhaseTimes {
+  double neighbours = 0;         ///< wall activity, cell grid, re-sort, pair list
+  double forces = 0;             ///< wall dummies (stress), corrections, momentum equation
+  double velocity_gradient = 0;  ///< wall dummies (velocity), L_i
+  double stress_update = 0;      ///< continuity, Jaumann rotation, constitutive update, wave speeds
+  double integration = 0;        ///< kick, drift with wall contact, energy ledger, guards, next dt
+  long steps = 0;
+};
+
 template <int D>
 class Simulation {
  public:
@@ -73,6 +83,8 @@ class Simulation {
   const Particles<D>& particles() const { return p_; }
   const PairList<D>& pairs() const { return pairs_; }
   const EnergyLedger& ledger() const { return ledger_; }
+  const PhaseTimes& phase_times() const { return phase_times_; }
+  void reset_phase_times() { phase_times_ = PhaseTimes{}; }
 
   Real kinetic_energy() const;
   Real potential_energy() const;  ///< -sum m g.x over the material
@@ -120,6 +132,7 @@ class Simulation {
   Real time_ = 0, dt_ = 0, dt_previous_ = 0;
   long steps_ = 0;
   EnergyLedger ledger_;
+  PhaseTimes phase_times_;
 };
 
 }  // namespace sphsand

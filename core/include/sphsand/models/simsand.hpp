@@ -89,6 +89,9 @@ class Simsand final : public ModelBase<Simsand> {
   /// Everything of one state in one pass (the invariants and the pow/exp calls once).
   Full evaluate_full(const Voigt6& sigma_eff, Real void_ratio, Real eps_d, bool gradients) const;
   Strength strength(Real tan_phi, Real dtan_dp, Real s3) const;
+  /// K and G at max(p', p_min) alone (the elastic predictor and the wave speed need no strength).
+  struct Moduli { Real bulk, shear; };
+  Moduli moduli(Real p, Real void_ratio) const;
   /// One sub-step; returns false when the cutting plane did not converge.
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
   bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,
