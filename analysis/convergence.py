@@ -66,3 +66,34 @@ def pareto_plot(df: pd.DataFrame, out: str) -> None:
     fig.tight_layout()
     fig.savefig(out, dpi=130)
     plt.close(fig)
+
+
+def main(argv=None) -> int:
+    """`python -m analysis.convergence studies/convergence.yaml`: the table and the Pareto plot
+    from the runs that exist so far (a study's finest runs take hours; the workflow's rule
+    `convergence` needs them all)."""
+    import argparse
+    from pathlib import Path
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from sphsand.study import combine, load_study, reference_variant
+
+    ap = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
+    ap.add_argument("study")
+    args = ap.parse_args(argv)
+    study = load_study(args.study)
+    results = Path("results") / study["name"]
+    runs = sorted((results / "runs").glob("*.nc"))
+    ds = combine(runs, results / "collapse_partial.nc", study)
+    df = table(ds, lambda a: reference_variant(study, a))
+    df.to_csv(results / "convergence_partial.csv", index=False, float_format="%.5g")
+    (results / "figures").mkdir(parents=True, exist_ok=True)
+    pareto_plot(df, str(results / "figures" / "pareto_partial.png"))
+    print(df.to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -224,6 +224,7 @@ void Simulation<D>::force_loop() {
   const Numerics& nm = spec_.numerics;
   const Real h = h_, eta2 = 0.01 * h_ * h_;
   const Real inv_wdx = 1.0 / w_dx_;
+  const int integer_exponent = nm.artificial_stress_exponent == 4.0 ? 4 : 0;
   const std::size_t n_walls = spec_.walls.size();
   const Real dt = dt_;
   const Real kick = 0.5 * (dt_previous_ + dt_);
@@ -244,7 +245,14 @@ void Simulation<D>::force_loop() {
       const Real rho_j = p_.density[j];
       MatD<D> term = si + to_matrix(p_.sigma(j)).template topLeftCorner<D, D>() / (rho_j * rho_j);
       if constexpr (ArtificialStress) {
-        const Real fij = std::pow(pairs_.w[k] * inv_wdx, nm.artificial_stress_exponent);
+        const Real ratio = pairs_.w[k] * inv_wdx;
+        Real fij;
+        if (integer_exponent == 4) {  // the usual n = 4 (Gray et al. 2001): no pow() per pair
+          const Real r2 = ratio * ratio;
+          fij = r2 * r2;
+        } else {
+          fij = std::pow(ratio, nm.artificial_stress_exponent);
+        }
         term += fij * (ri + to_matrix(artificial_.row(j).transpose()).template topLeftCorner<D, D>());
       }
       Vec<D> a_pair = p_.mass[j] * (term * grad);
