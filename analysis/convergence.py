@@ -78,7 +78,7 @@ def main(argv=None) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    from sphsand.study import combine, load_study, reference_variant
+    from sphsand.study import combine, load_study
 
     ap = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
     ap.add_argument("study")
@@ -87,7 +87,15 @@ def main(argv=None) -> int:
     results = Path("results") / study["name"]
     runs = sorted((results / "runs").glob("*.nc"))
     ds = combine(runs, results / "collapse_partial.nc", study)
-    df = table(ds, lambda a: reference_variant(study, a))
+
+    def finest_run(a: float) -> str:
+        """The finest spacing-only variant that has run at a (the study's reference may not)."""
+        plain = [v for v in study["variants"] if set(v) <= {"name", "description", "spacing", "aspect_ratio"}]
+        ran = [v for v in plain if str(ds.sel(variant=v["name"], aspect_ratio=a).stop_reason.values[0]) == "rest"]
+        return min(ran or plain, key=lambda v: v.get("spacing", study["scene"]["spacing"]))["name"]
+
+    df = table(ds, finest_run)
+    df = df[df["stop_reason"] != "missing"]
     df.to_csv(results / "convergence_partial.csv", index=False, float_format="%.5g")
     (results / "figures").mkdir(parents=True, exist_ok=True)
     pareto_plot(df, str(results / "figures" / "pareto_partial.png"))

@@ -25,6 +25,6 @@ variants:
   - {name: dx5_hdx2.0, numerics: {h_over_dx: 2.0}}
   - {name: dx5_plain, description: "no Bonet-Lok gradient correction", numerics: {gradient_correction: false}}
   - {name: dx5_nosort, description: "no re-sorting of particles by cell", numerics: {sort_interval: 0}}
-  - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3}
+  - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
 threads: 1
 t_max: 8.0

@@ -1,6 +1,7 @@
 """The Snakemake study pipeline: dry runs of every study, a tiny 2 x 2 study end to end (also
 through the cluster path), the combined dataset, failures reported with their grid point."""
 
+import json
 import os
 import shutil
 import subprocess
@@ -113,3 +114,34 @@ def test_cluster_path_with_local_submit_script(tmp_path):
             assert dict(ds.sizes)["e0"] == 2 and np.all(ds.failed == 0)
     finally:
         shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+
+
+def test_study_variants_combine_into_a_convergence_table(tmp_path):
+    """Variants add a grid axis: one record per (a, e0, variant), combined with a `variant`
+    dimension; the table compares each variant with the finest spacing, which deviates by 0."""
+    sys.path.insert(0, str(ROOT))
+    from analysis.convergence import table
+    from sphsand.study import combine, grid_points, load_study, reference_variant, run_point
+
+    study = load_study({
+        "name": "variants", "scene": {"scene": "column", "spacing": 0.025, "material": {"model": "simsand", "set": "toyoura"},
+                                      "run": {"t_end": 0.05, "geostatic": {"max_time": 0.2}}},
+        "grid": {"aspect_ratio": [1.0, 2.0], "e0": [0.9]},
+        "variants": [{"name": "coarse", "spacing": 0.025}, {"name": "fine", "spacing": 0.02, "aspect_ratio": [1.0]},
+                     {"name": "cfl", "numerics": {"cfl": 0.4}}],
+    })
+    points = grid_points(study)
+    assert sorted(points) == ["a1_e0.9_cfl", "a1_e0.9_coarse", "a1_e0.9_fine", "a2_e0.9_cfl", "a2_e0.9_coarse"]
+    paths = [tmp_path / f"{label}.nc" for label in points]
+    for path, (a, e0, variant) in zip(paths, points.values()):
+        run_point(study, a, e0, path, variant=variant)
+    ds = combine(paths, tmp_path / "collapse.nc", study)
+    assert ds.runout_final.dims == ("variant", "aspect_ratio", "e0")
+    assert str(ds.sel(variant="fine", aspect_ratio=2.0, e0=0.9).stop_reason.values) == "not_in_study"
+    assert float(ds.sel(variant="fine", aspect_ratio=1.0, e0=0.9).spacing) == 0.02
+    assert reference_variant(study, 1.0) == "fine" and reference_variant(study, 2.0) == "coarse"
+    df = table(ds, lambda a: reference_variant(study, a))
+    assert len(df) == 5
+    ref = df[df["variant"] == df["reference"]]
+    assert np.allclose(ref["deviation"], 0.0)
+    assert json.loads(ds.attrs["missing_points"]) == []
