@@ -133,6 +133,8 @@ void register_dim(py::module_& m, const char* name) {
         return d;
       })
       .def("reset_phase_times", &Sim::reset_phase_times)
+      .def("arm_energy_guard", &Sim::arm_energy_guard, py::arg("potential_at_release"),
+           py::arg("kinetic_at_release"), py::arg("limit"), py::arg("scale"))
       // live field views: def_views above
       .def_property_readonly("wall_position", [](const Sim& s) {
         const auto& p = s.particles();

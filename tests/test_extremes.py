@@ -127,3 +127,19 @@ def test_tall_column_free_surface_carries_no_tension(tall_column):
     c = np.asarray(out.sim.wave_speed)
     assert np.all(np.isfinite(c)) and c.min() > 0.0
     assert c.max() < 3.0 * np.percentile(c, 99)
+
+
+def test_energy_guard_is_checked_every_step_and_names_the_particle():
+    """Armed with no energy supplied, a block moving at 1 m/s trips the guard at the first step."""
+    scene = {"spacing": 0.01, "material": ELASTIC, "gravity": [0.0, 0.0],
+             "bodies": [{"box": {"lower": [0.0, 0.0], "upper": [0.05, 0.05]}, "velocity": [1.0, 0.0]}]}
+    sim = Simulation(scene)
+    sim.engine.arm_energy_guard(sim.potential_energy(), 0.0, 0.05, 1e-9)
+    with pytest.raises(_core.GuardError) as info:
+        sim.advance(1.0)
+    assert sim.steps == 1
+    for word in ("step 1", "kinetic energy", "exceeds the energy supplied", "fastest particle"):
+        assert word in str(info.value)
+    sim = Simulation(scene)
+    sim.engine.arm_energy_guard(sim.potential_energy(), sim.kinetic_energy(), 0.05, 1e-9)
+    sim.advance(0.01)  # the same block with its kinetic energy accounted for runs on

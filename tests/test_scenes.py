@@ -87,9 +87,9 @@ def test_denser_stands_higher(sand_columns):
 
 @pytest.mark.slow
 def test_looser_runs_farther_at_5_mm():
-    """The runout ordering needs resolution: at 12.5 mm it is reversed (dense 4.05, loose 3.65,
-    within the resolution error of a particle), at 5 mm (20 x 60 particles, 8 min a run) the
-    looser column runs out (marginally) farther: 5.59 vs 5.58."""
+    """The runout ordering needs resolution: at 12.5 mm it is reversed (within the resolution
+    error of a particle); at 5 mm (20 x 60 particles, 5 min a run) the looser column runs out
+    farther: 5.59 (e0 = 1.05) vs 5.49 (0.75), heights 1.28 vs 1.40."""
     runs = sand_pair(0.005)
     dense, loose = runs[0.75][1], runs[1.05][1]
     assert float(loose.runout_final) > float(dense.runout_final)

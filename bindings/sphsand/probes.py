@@ -33,10 +33,6 @@ def failure_line(initial: np.ndarray, eps_d: np.ndarray, spacing: float, thresho
     return xs, zs
 
 
-class EnergyGrowthError(FloatingPointError):
-    """Kinetic energy grew beyond what gravity and the walls can have supplied."""
-
-
 def connected_extent(coord: np.ndarray, origin: float, spacing: float, gap_factor: float = 3.0) -> float:
     """Distance from `origin` to the end of the gap-free run of `coord` that starts at the origin."""
     c = np.sort(np.asarray(coord) - origin)
@@ -98,19 +94,8 @@ def snapshot(sim: Simulation) -> dict:
     return snap
 
 
-def check_energy(sim: Simulation, values: dict, release_potential: float, limit: float) -> None:
-    """Guard: the kinetic energy cannot exceed the potential energy released since t = 0 plus
-    the work of the walls, by more than `limit` (relative) of the energy scale of the scene."""
-    released = release_potential - values["potential_energy"]
-    supplied = max(released + max(values.get("work_wall", 0.0), 0.0), 0.0)
+def energy_scale(sim: Simulation) -> float:
+    """m g H of the material at its current state (the slack of the engine's energy guard)."""
     g = np.linalg.norm(sim.scene.engine["gravity"])
     z = sim.position[:, -1]
-    scale = max(float(np.sum(sim.mass)) * g * float(z.max() - z.min() + sim.scene.config["spacing"]), 1e-30)
-    initial_ke = sim.initial_kinetic_energy
-    allowed = (1.0 + limit) * (supplied + initial_ke) + limit * scale
-    if values["kinetic_energy"] > allowed:
-        raise EnergyGrowthError(
-            f"step {sim.steps}, t = {sim.time:.6g} s: kinetic energy {values['kinetic_energy']:.6g} J "
-            f"exceeds the energy supplied {supplied + initial_ke:.6g} J by more than {limit:.0%} "
-            "(energy growth: the time step or the scheme is unstable)"
-        )
+    return max(float(np.sum(sim.mass)) * g * float(z.max() - z.min() + sim.scene.config["spacing"]), 1e-30)

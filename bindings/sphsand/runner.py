@@ -150,6 +150,9 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
                 snapshots.append(probes_mod.snapshot(sim))
             state["release_pe"] = series.values["potential_energy"][0]
         release_pe = state["release_pe"]
+        # the engine checks the energy every step from here (probes.energy_scale: m g H)
+        sim.engine.arm_energy_guard(release_pe, series.values["kinetic_energy"][0],
+                                    run_cfg["energy_growth_limit"], probes_mod.energy_scale(sim))
         while True:
             t_next = min((state["k"] + 1) * dt_out, t_end)
             pending = [t for t in snap_times if sim.time < t < t_next - 1e-12]
@@ -162,7 +165,6 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
             state["k"] += 1
             values = probe(sim)
             series.add(sim.time, **values)
-            probes_mod.check_energy(sim, values, release_pe, run_cfg["energy_growth_limit"])
             if sim.steps >= run_cfg["max_steps"]:
                 stop_reason = "max_steps"
                 break
@@ -190,7 +192,7 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     except Exception as exc:  # guard errors and anything numerical: recorded, not lost
         from . import _core
 
-        if isinstance(exc, (_core.GuardError, probes_mod.EnergyGrowthError, GeostaticError, FloatingPointError)):
+        if isinstance(exc, (_core.GuardError, GeostaticError, FloatingPointError)):
             failed, error, stop_reason = True, str(exc), "failed"
             log.error("run failed: %s", exc)
         else:

@@ -407,6 +407,23 @@ void Simulation<D>::check_guards() const {
       throw GuardError(msg.str());
     }
   }
+  if (guard_.armed) {
+    const Real kinetic = kinetic_energy();
+    const Real released = guard_.potential - potential_energy();
+    const Real supplied = std::max(released + std::max(ledger_.wall, 0.0), 0.0) + guard_.kinetic;
+    if (kinetic > (1.0 + guard_.limit) * supplied + guard_.limit * guard_.scale) {
+      std::ptrdiff_t fastest = 0;
+      for (std::ptrdiff_t i = 1; i < p_.n_soil; ++i)
+        if (p_.velocity.row(i).squaredNorm() > p_.velocity.row(fastest).squaredNorm()) fastest = i;
+      std::ostringstream msg;
+      msg << "step " << steps_ << ", t = " << time_ << " s: kinetic energy " << kinetic
+          << " J exceeds the energy supplied " << supplied << " J by more than "
+          << 100.0 * guard_.limit << " % (energy growth: the time step or the scheme is unstable); "
+          << "fastest particle " << p_.id[fastest] << " (x = " << p_.position.row(fastest)
+          << ", v = " << p_.velocity.row(fastest) << ")";
+      throw GuardError(msg.str());
+    }
+  }
 }
 
 template <int D>

@@ -94,6 +94,12 @@ class Simulation {
   /// Sets all material velocities to zero and restarts the leapfrog (after a geostatic stage).
   void zero_velocities();
   void set_damping(Real c) { spec_.numerics.damping = c; }
+  /// Arms the per-step energy-growth guard (the runner does so at the release): the kinetic
+  /// energy may not exceed (1 + limit) (released potential energy + wall work + kinetic energy at
+  /// release) + limit * scale, with scale an energy scale of the scene (m g H).
+  void arm_energy_guard(Real potential_at_release, Real kinetic_at_release, Real limit, Real scale) {
+    guard_ = {true, potential_at_release, kinetic_at_release, limit, scale};
+  }
 
   // Restart support: everything that evolves, beyond the particle arrays.
   struct Clock { Real time, dt, dt_previous; long steps; };
@@ -133,6 +139,8 @@ class Simulation {
   long steps_ = 0;
   EnergyLedger ledger_;
   PhaseTimes phase_times_;
+  struct EnergyGuard { bool armed = false; Real potential = 0, kinetic = 0, limit = 0, scale = 0; };
+  EnergyGuard guard_;
 };
 
 }  // namespace sphsand
