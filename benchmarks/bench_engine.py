@@ -97,14 +97,19 @@ def main(argv=None) -> int:
                   flush=True)
     print(f"Mps/s: 10^6 particle-steps per second, median of {args.repeats} repeats of {args.steps} steps; "
           "Mpairs/s: 10^6 pair visits (pair-list entries per step) per second; phases: share of the wall time")
-    out = ROOT / "results" / "bench" / "bench.json"
+    write_results("bench.json", {"results": results})
+    return 0
+
+
+def write_results(name: str, payload: dict) -> None:
+    """results/bench/<name>, with the command and the machine, written atomically."""
+    out = ROOT / "results" / "bench" / name
     out.parent.mkdir(parents=True, exist_ok=True)
-    payload = {"command": " ".join([Path(sys.executable).name] + sys.argv), "machine": machine(), "results": results}
+    payload = {"command": " ".join([Path(sys.executable).name] + sys.argv), "machine": machine(), **payload}
     tmp = out.with_suffix(".tmp")
     tmp.write_text(json.dumps(payload, indent=2))
     tmp.replace(out)
     print(f"written {out.relative_to(ROOT)}")
-    return 0
 
 
 if __name__ == "__main__":

@@ -24,7 +24,6 @@ and code generation).
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import re
 import statistics
@@ -139,16 +138,10 @@ def main(argv=None) -> int:
               f"(N={peer['particles']}): ratio {ratio:.1f}", flush=True)
         results.append({"threads": threads, "ratio_sphsand_over_pysph": ratio})
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from bench_engine import machine
+    from bench_engine import write_results
 
-    out = ROOT / "results" / "bench" / "bench_peer.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    payload = {"command": " ".join([Path(sys.executable).name] + sys.argv), "machine": machine(),
-               "steps": steps, "repeats": args.repeats, "scene": rings_scene(), "results": results}
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps(payload, indent=2))
-    tmp.replace(out)
-    print(f"written {out.relative_to(ROOT)}")
+    write_results("bench_peer.json", {"steps": steps, "repeats": args.repeats, "scene": rings_scene(),
+                                      "results": results})
     return 0
 
 

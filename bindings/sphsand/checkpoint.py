@@ -19,13 +19,13 @@ import hashlib
 import json
 import logging
 import os
-import tempfile
 import zipfile
 from pathlib import Path
 
 import numpy as np
 
 from . import _core
+from .io import atomic_target
 
 log = logging.getLogger("sphsand")
 
@@ -44,8 +44,6 @@ def fingerprint(scene) -> str:
 def save(path: str | Path, sim, runner_state: dict) -> Path:
     """Writes the checkpoint atomically. `runner_state` must be JSON-serialisable except for its
     'snapshots' entry (a list of dicts of arrays)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     arrays = {f"engine/{name}": np.array(getattr(sim.engine, name)) for name in ENGINE_FIELDS}
     arrays["engine/wall_position"] = np.array(sim.engine.wall_position)
     state = dict(runner_state)
@@ -57,19 +55,11 @@ def save(path: str | Path, sim, runner_state: dict) -> Path:
             "ledger": sim.engine.ledger(), "runner": state, "n_snapshots": len(snapshots),
             "snapshot_fields": list(snapshots[0]) if snapshots else []}
     arrays["meta"] = np.array(json.dumps(meta, default=float))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
+    with atomic_target(path) as (fd, _):
         with os.fdopen(fd, "wb") as fh:
             np.savez(fh, **arrays)
             fh.flush()
             os.fsync(fh.fileno())
-        from .io import _umask_mode
-
-        os.chmod(tmp, _umask_mode())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return path
 
 
