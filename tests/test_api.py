@@ -65,6 +65,16 @@ def test_progress_callback_and_exceptions_propagate():
 
 
 def test_ctrl_c_interrupts_a_long_advance():
+    # Python's own SIGINT handler, also when the test runs where SIGINT was inherited as
+    # ignored (a background job of a non-interactive shell)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        _interrupt_long_advance()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _interrupt_long_advance():
     sim = Simulation(small_collapse())
     timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
