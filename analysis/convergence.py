@@ -78,7 +78,7 @@ def main(argv=None) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    from sphsand.study import combine, load_study
+    from sphsand.study import combine, load_study, spacing_variants
 
     ap = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
     ap.add_argument("study")
@@ -90,7 +90,7 @@ def main(argv=None) -> int:
 
     def finest_run(a: float) -> str:
         """The finest spacing-only variant that has run at a (the study's reference may not)."""
-        plain = [v for v in study["variants"] if set(v) <= {"name", "description", "spacing", "aspect_ratio"}]
+        plain = spacing_variants(study, a)
         ran = [v for v in plain if str(ds.sel(variant=v["name"], aspect_ratio=a).stop_reason.values[0]) == "rest"]
         return min(ran or plain, key=lambda v: v.get("spacing", study["scene"]["spacing"]))["name"]
 

@@ -78,6 +78,12 @@ def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> 
     return scene
 
 
+def spacing_variants(study: dict, a: float | None = None) -> list:
+    """The variants that change only the spacing (and run at aspect ratio a, when given)."""
+    return [v for v in study.get("variants", []) if set(v) <= {"name", "description", "spacing", "aspect_ratio"}
+            and (a is None or a in v.get("aspect_ratio", study["grid"]["aspect_ratio"]))]
+
+
 def reference_variant(study: dict, a: float | None = None) -> str | None:
     """The variant the others are compared with at aspect ratio a: reference_variant if given,
     else the finest spacing among the variants that run at a and change only the spacing."""
@@ -85,9 +91,7 @@ def reference_variant(study: dict, a: float | None = None) -> str | None:
         return None
     if "reference_variant" in study:
         return study["reference_variant"]
-    plain = [v for v in study["variants"] if set(v) <= {"name", "description", "spacing", "aspect_ratio"}
-             and (a is None or a in v.get("aspect_ratio", study["grid"]["aspect_ratio"]))]
-    plain = plain or study["variants"]
+    plain = spacing_variants(study, a) or study["variants"]
     return min(plain, key=lambda v: v.get("spacing", study["scene"].get("spacing", 1.0)))["name"]
 
 
