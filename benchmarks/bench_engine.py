@@ -44,6 +44,7 @@ def measure(scene: dict, threads: int, steps: int, repeats: int) -> dict:
     for _ in range(20):  # warm-up: first neighbour lists, caches, the collapse starts
         sim.step()
     rates, pair_rates, phases = [], [], []
+    builds0 = sim.engine.neighbour_builds
     for _ in range(repeats):
         sim.engine.reset_phase_times()
         pairs = 0
@@ -62,6 +63,10 @@ def measure(scene: dict, threads: int, steps: int, repeats: int) -> dict:
             "particle_steps_per_s_median": statistics.median(rates),
             "pair_visits_per_s_median": statistics.median(pair_rates),
             "particle_steps_per_s_all": rates,
+            "neighbour_skin": sim.scene.config["numerics"]["neighbour_skin"],
+            "sort_interval": sim.scene.config["numerics"]["sort_interval"],
+            "candidates_per_pair": sim.engine.n_candidates / sim.engine.n_pairs,
+            "neighbour_builds_per_step": (sim.engine.neighbour_builds - builds0) / (steps * repeats),
             "phase_fractions_of_median_repeat": phases[k_med]}
 
 

@@ -65,6 +65,7 @@ Numerics numerics(const py::dict& d) {
   n.correction_floor = num_or(d, "correction_floor", 0.2);
   n.damping = num(d, "damping");
   n.sort_interval = static_cast<int>(num(d, "sort_interval"));
+  n.neighbour_skin = num(d, "neighbour_skin");
   return n;
 }
 

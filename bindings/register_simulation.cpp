@@ -84,6 +84,8 @@ void register_dim(py::module_& m, const char* name) {
       .def_property_readonly("n_material", [](const Sim& s) { return s.particles().n_soil; })
       .def_property_readonly("n_total", [](const Sim& s) { return s.particles().n_total; })
       .def_property_readonly("n_pairs", [](const Sim& s) { return s.pairs().size(); })
+      .def_property_readonly("n_candidates", &Sim::n_candidates)
+      .def_property_readonly("neighbour_builds", &Sim::neighbour_builds)
       .def_property_readonly("state_names", [](const Sim& s) { return s.model().state_names(); })
       .def_property_readonly("model_name", [](const Sim& s) { return s.model().name(); })
       .def("kinetic_energy", &Sim::kinetic_energy)
@@ -167,6 +169,7 @@ void register_dim(py::module_& m, const char* name) {
         const std::ptrdiff_t nw = p.n_total - p.n_soil;
         if (walls.size() != nw * D) throw py::value_error("checkpoint wall_position has the wrong size");
         std::copy(walls.data(), walls.data() + walls.size(), p.position.data() + D * p.n_soil);
+        s.invalidate_neighbours();
       });
 }
 

@@ -11,24 +11,38 @@ namespace sphsand::bind {
 namespace {
 template <int D>
 py::tuple kernel_eval(KernelKind kind, const Eigen::VectorXd& r, double h) {
-  Eigen::VectorXd w(r.size()), dw(r.size());
+  Eigen::VectorXd w(r.size()), dw(r.size()), factor(r.size());
   with_kernel<D>(kind, h, [&](const auto& k) {
     for (Eigen::Index i = 0; i < r.size(); ++i) {
       w[i] = k.value(r[i]);
       dw[i] = k.derivative(r[i]);
+      factor[i] = k.gradient_factor(r[i]);
     }
   });
-  return py::make_tuple(w, dw);
+  return py::make_tuple(w, dw, factor);
 }
 
+/// The engine's neighbour path: a Verlet list of skin `skin` (m) built at x, then the pairs
+/// within `radius` filtered from it at x_now (x when empty).
 template <int D>
-py::tuple neighbours(const RowBlock<D>& x, double radius) {
-  CellGrid<D> grid;
+py::tuple neighbours(const RowBlock<D>& x, double radius, double skin, const RowBlock<D>& x_now) {
+  const RowBlock<D>& now = x_now.rows() ? x_now : x;
+  if (now.rows() != x.rows()) throw py::value_error("x_now must have as many rows as positions");
   std::vector<char> active(x.rows(), 1);
-  grid.build(x, active, radius);
+  VerletList<D> list;
+  list.configure(radius, skin);
+  CellGrid<D> grid;
+  grid.build(x, active, list.cell_size());
+  list.rebuild(grid, x, active, x.rows());
   PairList<D> pairs;
-  grid.find_pairs(x, active, x.rows(), WendlandC2<D>(0.5 * radius), pairs);
-  return py::make_tuple(pairs.offset, pairs.j);
+  list.filter_pairs(now, active, WendlandC2<D>(0.5 * radius), pairs);
+  // compact (offset, j) in the order of the engine's list
+  std::vector<std::int32_t> offset(x.rows() + 1, 0), j;
+  for (std::ptrdiff_t i = 0; i < x.rows(); ++i) {
+    for (std::int32_t k = pairs.begin(i); k < pairs.end(i); ++k) j.push_back(pairs.j[k]);
+    offset[i + 1] = static_cast<std::int32_t>(j.size());
+  }
+  return py::make_tuple(offset, j, list.stale(now, active));
 }
 }  // namespace
 
@@ -39,10 +53,14 @@ void register_tools(py::module_& m) {
         if (dim == 3) return kernel_eval<3>(kind, r, h);
         throw py::value_error("dimension must be 2 or 3");
       },
-      "(W, dW/dr) of the named kernel at distances r", py::arg("name"), py::arg("dim"),
+      "(W, dW/dr, dW/dr / r) of the named kernel at distances r", py::arg("name"), py::arg("dim"),
       py::arg("r"), py::arg("h"));
-  m.def("neighbours_2d", &neighbours<2>, py::arg("positions"), py::arg("radius"));
-  m.def("neighbours_3d", &neighbours<3>, py::arg("positions"), py::arg("radius"));
+  m.def("neighbours_2d", &neighbours<2>, py::arg("positions"), py::arg("radius"),
+        py::arg("skin") = 0.0, py::arg("positions_now") = RowBlock<2>(),
+        "(offset, j, stale) of the pairs within radius (Verlet list of the given skin)");
+  m.def("neighbours_3d", &neighbours<3>, py::arg("positions"), py::arg("radius"),
+        py::arg("skin") = 0.0, py::arg("positions_now") = RowBlock<3>(),
+        "(offset, j, stale) of the pairs within radius (Verlet list of the given skin)");
   m.def("wall_tangents", [](const Eigen::VectorXd& n) -> Eigen::MatrixXd {
         if (n.size() == 2) return wall_tangents<2>(n.normalized());
         if (n.size() == 3) return wall_tangents<3>(n.normalized());

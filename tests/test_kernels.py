@@ -11,7 +11,7 @@ KERNELS = ["wendland_c2", "cubic_spline"]
 
 def radial_integral(name, dim, h, n=20001):
     r = np.linspace(0.0, 2.0 * h, n)
-    w, _ = _core.kernel(name, dim, r, h)
+    w, _, _ = _core.kernel(name, dim, r, h)
     shell = 2 * np.pi * r if dim == 2 else 4 * np.pi * r**2
     return np.trapezoid(w * shell, r)
 
@@ -27,7 +27,7 @@ def test_partition_of_unity_continuous(name, dim):
 def test_compact_support_and_positivity(name, dim):
     h = 0.7
     r = np.linspace(0.0, 3.0 * h, 3001)
-    w, dw = _core.kernel(name, dim, r, h)
+    w, dw, _ = _core.kernel(name, dim, r, h)
     assert np.all(w[r >= 2 * h] == 0.0) and np.all(dw[r >= 2 * h] == 0.0)
     assert np.all(w[r < 2 * h] > 0.0)
     assert np.all(dw[(r > 0) & (r < 2 * h)] < 0.0)  # monotone decreasing
@@ -39,11 +39,23 @@ def test_compact_support_and_positivity(name, dim):
 def test_derivative_matches_finite_difference(name, dim):
     h, eps = 0.05, 1e-7
     r = np.linspace(0.001, 0.099, 97)
-    _, dw = _core.kernel(name, dim, r, h)
-    wp, _ = _core.kernel(name, dim, r + eps, h)
-    wm, _ = _core.kernel(name, dim, r - eps, h)
+    _, dw, _ = _core.kernel(name, dim, r, h)
+    wp, _, _ = _core.kernel(name, dim, r + eps, h)
+    wm, _, _ = _core.kernel(name, dim, r - eps, h)
     scale = _core.kernel(name, dim, np.array([0.0]), h)[0][0] / h
     assert np.max(np.abs(dw - (wp - wm) / (2 * eps))) < 1e-6 * scale
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("name", KERNELS)
+def test_gradient_factor_is_derivative_over_r(name, dim):
+    """The pair loop uses dW/dr / r without dividing by r; it must equal the derivative / r on
+    both branches of the cubic spline, and vanish outside the support."""
+    h = 0.05
+    r = np.concatenate([np.linspace(1e-4, 0.0999, 301), [0.1, 0.12]])
+    _, dw, factor = _core.kernel(name, dim, r, h)
+    assert np.allclose(factor, dw / r, rtol=1e-12, atol=0)
+    assert factor[-1] == 0 and factor[-2] == 0
 
 
 def lattice(dim, n, dx):
@@ -61,7 +73,7 @@ def test_gradient_integral_zero_and_symmetry(name, dim):
     dx, h = 0.01, 0.013
     x = lattice(dim, 4, dx)
     r = np.linalg.norm(x, axis=1)
-    w, dw = _core.kernel(name, dim, r, h)
+    w, dw, _ = _core.kernel(name, dim, r, h)
     with np.errstate(invalid="ignore", divide="ignore"):
         grad = np.where(r[:, None] > 0, (dw / r)[:, None] * (-x), 0.0)  # grad_0 of W(|x_0 - x_j|)
     assert np.max(np.abs(grad.sum(axis=0) * dx**dim)) < 1e-12
@@ -69,7 +81,7 @@ def test_gradient_integral_zero_and_symmetry(name, dim):
     xi = np.array([0.0031, -0.0017, 0.0009][:dim])
     rij = xi - x
     d = np.linalg.norm(rij, axis=1)
-    _, dwij = _core.kernel(name, dim, d, h)
+    _, dwij, _ = _core.kernel(name, dim, d, h)
     gi = (dwij / d)[:, None] * rij
     gj = (dwij / d)[:, None] * (-rij)
     assert np.allclose(gi, -gj, atol=0)
@@ -83,7 +95,7 @@ def test_lattice_sum_reported(name, dim, h_over_dx, record_property):
     figure is recorded per kernel and h/dx; the test bounds it at 5 %)."""
     dx = 0.01
     x = lattice(dim, 4, dx)
-    w, _ = _core.kernel(name, dim, np.linalg.norm(x, axis=1), h_over_dx * dx)
+    w, _, _ = _core.kernel(name, dim, np.linalg.norm(x, axis=1), h_over_dx * dx)
     error = abs(w.sum() * dx**dim - 1.0)
     record_property(f"lattice_sum_error_{name}_{dim}d_h{h_over_dx}", error)
     print(f"lattice sum error {name} {dim}D h/dx={h_over_dx}: {error:.4f}")

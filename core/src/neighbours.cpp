@@ -102,58 +102,119 @@ void CellGrid<D>::visit_neighbours(const RowBlock<D>& position, std::ptrdiff_t i
 }
 
 template <int D>
-template <class Kernel>
-void CellGrid<D>::find_pairs(const RowBlock<D>& position, const std::vector<char>& active,
-                             std::ptrdiff_t n_soil, const Kernel& kernel, PairList<D>& pairs) const {
+void CellGrid<D>::find_candidates(const RowBlock<D>& position, const std::vector<char>& active,
+                                  std::ptrdiff_t n_soil, Real radius,
+                                  std::vector<std::int32_t>& offset,
+                                  std::vector<std::int32_t>& j) const {
   const std::ptrdiff_t n = position.rows();
-  const Real radius = kernel.support();
-  if (radius > cell_ * (1 + 1e-12)) throw std::logic_error("cell size smaller than kernel support");
+  if (radius > cell_ * (1 + 1e-12)) throw std::logic_error("cell size smaller than the search radius");
   const Real radius2 = radius * radius;
-  pairs.offset.assign(n + 1, 0);
+  offset.assign(n + 1, 0);
   for_each_particle(0, n, [&](std::ptrdiff_t i) {
     if (!active[i]) return;
     std::int32_t count = 0;
     const bool wall_row = i >= n_soil;
-    visit_neighbours(position, i, radius2, [&](std::int32_t j, Real) {
-      if (!wall_row || j < n_soil) ++count;
+    visit_neighbours(position, i, radius2, [&](std::int32_t k, Real) {
+      if (!wall_row || k < n_soil) ++count;
     });
-    pairs.offset[i + 1] = count;
+    offset[i + 1] = count;
   });
-  for (std::ptrdiff_t i = 0; i < n; ++i) pairs.offset[i + 1] += pairs.offset[i];
-  const std::size_t total = pairs.offset[n];
-  pairs.j.resize(total);
-  pairs.w.resize(total);
-  pairs.grad.resize(total);
-  pairs.dx.resize(total);
+  for (std::ptrdiff_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  j.resize(offset[n]);
   for_each_particle(0, n, [&](std::ptrdiff_t i) {
     if (!active[i]) return;
-    std::int32_t p = pairs.offset[i];
+    std::int32_t p = offset[i];
     const bool wall_row = i >= n_soil;
-    const Real* xi = position.data() + D * i;
-    visit_neighbours(position, i, radius2, [&](std::int32_t j, Real r2) {
-      if (wall_row && j >= n_soil) return;
-      const Real* xj = position.data() + D * j;
-      Vec<D> e;
-      for (int d = 0; d < D; ++d) e[d] = xi[d] - xj[d];
-      const Real r = std::sqrt(r2);
-      pairs.j[p] = j;
-      pairs.w[p] = kernel.value(r);
-      pairs.grad[p] = (r > 0.0 ? kernel.derivative(r) / r : 0.0) * e;
-      pairs.dx[p] = e;
-      ++p;
+    visit_neighbours(position, i, radius2, [&](std::int32_t k, Real) {
+      if (!wall_row || k < n_soil) j[p++] = k;
     });
+    std::sort(j.begin() + offset[i], j.begin() + offset[i + 1]);
   });
+}
+
+template <int D>
+bool VerletList<D>::stale(const RowBlock<D>& position, const std::vector<char>& active) const {
+  if (!valid_ || active != active_ || position.rows() != reference_.rows()) return true;
+  // no pair can have closed in by more than twice the largest displacement since the build
+  const Real largest2 = reduce_max(0, position.rows(), 0.0, [&](std::ptrdiff_t i) {
+    if (!active[i]) return 0.0;
+    return (position.row(i) - reference_.row(i)).squaredNorm();
+  });
+  return 4.0 * largest2 >= skin_ * skin_;
+}
+
+template <int D>
+void VerletList<D>::rebuild(const CellGrid<D>& grid, const RowBlock<D>& position,
+                            const std::vector<char>& active, std::ptrdiff_t n_soil) {
+  grid.find_candidates(position, active, n_soil, cell_size(), offset_, j_);
+  reference_ = position;
+  active_ = active;
+  valid_ = true;
+  ++builds_;
+}
+
+template <int D>
+template <class Kernel>
+void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<char>& active,
+                                 const Kernel& kernel, PairList<D>& pairs) const {
+  if (!valid_) throw std::logic_error("pairs asked of an invalid neighbour list");
+  const std::ptrdiff_t n = position.rows();
+  if (std::abs(kernel.support() - support_) > 1e-12 * support_)
+    throw std::logic_error("kernel support differs from the neighbour list's");
+  const Real support2 = support_ * support_;
+  auto distance2 = [&](const Real* xi, const Real* xj) {
+    Real r2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      const Real e = xi[d] - xj[d];
+      r2 += e * e;
+    }
+    return r2;
+  };
+  pairs.first = offset_;
+  pairs.last.assign(n, 0);
+  const std::size_t capacity = j_.size();
+  pairs.j.resize(capacity);
+  pairs.w.resize(capacity);
+  pairs.grad.resize(capacity);
+  pairs.dx.resize(capacity);
+  const Real* x = position.data();
+  for_each_particle(0, n, [&](std::ptrdiff_t i) {
+    std::int32_t p = offset_[i];
+    if (active[i]) {
+      const Real* xi = x + D * i;
+      for (std::int32_t c = offset_[i]; c < offset_[i + 1]; ++c) {
+        const std::int32_t j = j_[c];
+        const Real* xj = x + D * j;
+        const Real r2 = distance2(xi, xj);
+        if (!(r2 < support2)) continue;
+        Vec<D> e;
+        for (int d = 0; d < D; ++d) e[d] = xi[d] - xj[d];
+        const Real r = std::sqrt(r2);
+        pairs.j[p] = j;
+        pairs.w[p] = kernel.value(r);
+        pairs.grad[p] = kernel.gradient_factor(r) * e;
+        pairs.dx[p] = e;
+        ++p;
+      }
+    }
+    pairs.last[i] = p;
+  });
+  std::size_t total = 0;
+  for (std::ptrdiff_t i = 0; i < n; ++i) total += pairs.last[i] - offset_[i];
+  pairs.count = total;
 }
 
 template class CellGrid<2>;
 template class CellGrid<3>;
-template void CellGrid<2>::find_pairs(const RowBlock<2>&, const std::vector<char>&, std::ptrdiff_t,
-                                      const WendlandC2<2>&, PairList<2>&) const;
-template void CellGrid<2>::find_pairs(const RowBlock<2>&, const std::vector<char>&, std::ptrdiff_t,
-                                      const CubicSpline<2>&, PairList<2>&) const;
-template void CellGrid<3>::find_pairs(const RowBlock<3>&, const std::vector<char>&, std::ptrdiff_t,
-                                      const WendlandC2<3>&, PairList<3>&) const;
-template void CellGrid<3>::find_pairs(const RowBlock<3>&, const std::vector<char>&, std::ptrdiff_t,
-                                      const CubicSpline<3>&, PairList<3>&) const;
+template class VerletList<2>;
+template class VerletList<3>;
+template void VerletList<2>::filter_pairs(const RowBlock<2>&, const std::vector<char>&,
+                                          const WendlandC2<2>&, PairList<2>&) const;
+template void VerletList<2>::filter_pairs(const RowBlock<2>&, const std::vector<char>&,
+                                          const CubicSpline<2>&, PairList<2>&) const;
+template void VerletList<3>::filter_pairs(const RowBlock<3>&, const std::vector<char>&,
+                                          const WendlandC2<3>&, PairList<3>&) const;
+template void VerletList<3>::filter_pairs(const RowBlock<3>&, const std::vector<char>&,
+                                          const CubicSpline<3>&, PairList<3>&) const;
 
 }  // namespace sphsand

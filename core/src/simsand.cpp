@@ -64,70 +64,88 @@ Simsand::Moduli Simsand::moduli(Real p, Real e) const {
   return {bulk, 3.0 * bulk * (1.0 - 2.0 * p_.poisson_ratio) / (2.0 * (1.0 + p_.poisson_ratio))};
 }
 
-Simsand::Full Simsand::evaluate_full(const Voigt6& sig, Real e, Real eps_d, bool gradients) const {
+Simsand::Full Simsand::yield_state(const Voigt6& sig, Real e, Real eps_d) const {
   Full out;
   SimsandPoint& r = out.point;
   r.p = mean(sig);
-  const Voigt6 s = deviator(sig);
-  const Real J2 = 0.5 * contract(s, s);
-  r.q = std::sqrt(3.0 * J2);
-  const Mat3 sm = to_matrix(s);
-  const Real J3 = sm.determinant();
+  out.deviator = deviator(sig);
+  const Voigt6& s = out.deviator;
+  out.J2 = 0.5 * contract(s, s);
+  r.q = std::sqrt(3.0 * out.J2);
+  out.J3 = to_matrix(s).determinant();
   r.s3 = 0.0;
-  if (J2 > 1e-300) r.s3 = std::clamp(1.5 * std::sqrt(3.0) * J3 / (J2 * std::sqrt(J2)), -1.0, 1.0);
-  const Real pe = std::max(r.p, p_.min_pressure);
+  if (out.J2 > 1e-300)
+    r.s3 = std::clamp(1.5 * std::sqrt(3.0) * out.J3 / (out.J2 * std::sqrt(out.J2)), -1.0, 1.0);
+  out.pe = std::max(r.p, p_.min_pressure);
+  const Real pe = out.pe;
   r.eta = r.q / pe;
-  const Real pr = pe / p_.atmospheric_pressure;
-  const Real log_pr = std::log(pr);
-  const Moduli el = moduli(r.p, e);
-  r.bulk = el.bulk;
-  r.shear = el.shear;
+  const Real log_pr = std::log(pe / p_.atmospheric_pressure);
   const Real pr_xi = std::exp(p_.csl_xi * log_pr);
   r.e_c = p_.void_ratio_ref - p_.csl_lambda * pr_xi;
-  const Real log_ratio = std::log(r.e_c / e);
-  const Real tan_p = std::exp(p_.interlocking_peak * log_ratio) * tan_mu_;
-  const Real tan_pt = std::exp(-p_.interlocking_pt * log_ratio) * tan_mu_;
+  out.log_ratio = std::log(r.e_c / e);
+  const Real tan_p = std::exp(p_.interlocking_peak * out.log_ratio) * tan_mu_;
   const Real dec_dp = (r.p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / pe : 0.0;
   const Real dtan_dp = p_.interlocking_peak * tan_p / r.e_c * dec_dp;
   const Strength mp = strength(tan_p, dtan_dp, r.s3);
   r.m_peak = mp.m;
-  r.m_pt = strength(tan_pt, 0.0, r.s3).m;
+  out.dm_dp = mp.dm_dp;
+  out.dm_ds3 = mp.dm_ds3;
   const Real k = p_.hardening_constant + eps_d;
-  const Real chi = eps_d / k;
-  r.hardening = r.m_peak * chi;
+  out.chi = eps_d / k;
+  r.hardening = r.m_peak * out.chi;
   r.f = r.q - r.hardening * r.p;
   out.hardening_modulus = r.m_peak * p_.hardening_constant / (k * k);
-  if (!gradients) return out;
-  const Voigt6 I = identity_voigt();
-  out.flow = p_.dilatancy_constant * (r.m_pt - r.eta) * I / 3.0;
-  out.gradient = -chi * r.m_peak * I / 3.0 - r.p * chi * mp.dm_dp * I / 3.0;
-  if (r.q > 1e-12 * pe) {
-    out.flow += 1.5 * s / r.q;
-    out.gradient += 1.5 * s / r.q;
-    if (std::abs(r.s3) < 1.0) {
-      const Voigt6 t = deviator(to_voigt(sm * sm));
-      const Real j2_15 = J2 * std::sqrt(J2);
-      const Voigt6 ds3 = 1.5 * std::sqrt(3.0) * (t / j2_15 - 1.5 * J3 / (j2_15 * J2) * s);
-      out.gradient -= r.p * chi * mp.dm_ds3 * ds3;
-    }
-  }
   return out;
 }
 
+void Simsand::add_gradient(Full& full) const {
+  const SimsandPoint& r = full.point;
+  const Voigt6 I = identity_voigt();
+  const Voigt6& s = full.deviator;
+  full.gradient = -full.chi * r.m_peak * I / 3.0 - r.p * full.chi * full.dm_dp * I / 3.0;
+  if (r.q > 1e-12 * full.pe) {
+    full.gradient += 1.5 * s / r.q;
+    if (std::abs(r.s3) < 1.0) {
+      const Mat3 sm = to_matrix(s);
+      const Voigt6 t = deviator(to_voigt(sm * sm));
+      const Real j2_15 = full.J2 * std::sqrt(full.J2);
+      const Voigt6 ds3 = 1.5 * std::sqrt(3.0) * (t / j2_15 - 1.5 * full.J3 / (j2_15 * full.J2) * s);
+      full.gradient -= r.p * full.chi * full.dm_ds3 * ds3;
+    }
+  }
+}
+
+void Simsand::add_flow(Full& full) const {
+  SimsandPoint& r = full.point;
+  const Real tan_pt = std::exp(-p_.interlocking_pt * full.log_ratio) * tan_mu_;
+  r.m_pt = strength(tan_pt, 0.0, r.s3).m;
+  full.flow = p_.dilatancy_constant * (r.m_pt - r.eta) * identity_voigt() / 3.0;
+  if (r.q > 1e-12 * full.pe) full.flow += 1.5 * full.deviator / r.q;
+}
+
 SimsandPoint Simsand::evaluate(const Voigt6& sig, Real e, Real eps_d) const {
-  return evaluate_full(sig, e, eps_d, false).point;
+  Full full = yield_state(sig, e, eps_d);
+  add_flow(full);
+  const Moduli el = moduli(full.point.p, e);
+  full.point.bulk = el.bulk;
+  full.point.shear = el.shear;
+  return full.point;
 }
 
 Voigt6 Simsand::yield_gradient(const Voigt6& sig, Real e, Real eps_d) const {
-  return evaluate_full(sig, e, eps_d, true).gradient;
+  Full full = yield_state(sig, e, eps_d);
+  add_gradient(full);
+  return full.gradient;
 }
 
 Voigt6 Simsand::flow_direction(const Voigt6& sig, Real e) const {
-  return evaluate_full(sig, e, 0.0, true).flow;
+  Full full = yield_state(sig, e, 0.0);
+  add_flow(full);
+  return full.flow;
 }
 
 Real Simsand::hardening_modulus(const Voigt6& sig, Real e, Real eps_d) const {
-  return evaluate_full(sig, e, eps_d, false).hardening_modulus;
+  return yield_state(sig, e, eps_d).hardening_modulus;
 }
 
 bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
@@ -151,13 +169,15 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
   sig = trial;
   const Real eps_d0 = eps_d;
   for (int it = 0; it < p_.max_iterations; ++it) {
-    const Full full = evaluate_full(sig, e_new, eps_d, true);
+    Full full = yield_state(sig, e_new, eps_d);
     const SimsandPoint& r = full.point;
     if (r.f <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) {
       e = e_new;
-      if (it > 0) return backward_euler(sig, trial, e_new, eps_d0, eps_d, K, G);
+      if (it > 0) return backward_euler(sig, trial, e_new, eps_d0, eps_d, K, G, full);
       return true;
     }
+    add_gradient(full);
+    add_flow(full);
     const Voigt6 Dm = 2.0 * G * deviator(full.flow) + K * trace(full.flow) * I;
     const Real denom = contract(full.gradient, Dm) + r.p * full.hardening_modulus;
     if (!(denom > 0.0)) return false;
@@ -173,7 +193,7 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
 }
 
 bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d,
-                             Real K, Real G) const {
+                             Real K, Real G, Full start) const {
   // The cutting plane takes the flow direction at the trial state, which overshoots the stress
   // ratio by 3G d(eps_d)/p' (large at low p'), and can then get the sign of the dilatancy
   // A_d (M_pt - eta) wrong near the phase-transformation line. Refine to the backward-Euler
@@ -181,7 +201,8 @@ bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_
   // on m started from the cutting-plane result, with a scalar Newton solve for dlambda.
   const Voigt6 I = identity_voigt();
   Real dlambda = eps_d - eps_d0;
-  Voigt6 m = evaluate_full(sig, e, eps_d, true).flow;
+  add_flow(start);  // the cutting-plane end point, already evaluated at (sig, e, eps_d)
+  Voigt6 m = start.flow;
   for (int outer = 0; outer < 20; ++outer) {
     const Voigt6 Dm = 2.0 * G * deviator(m) + K * trace(m) * I;
     Voigt6 s_new = sig;
@@ -189,10 +210,11 @@ bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_
     for (int it = 0;; ++it) {
       s_new = trial - dlambda * Dm;
       if (mean(s_new) <= p_.tension_cutoff) return false;
-      full = evaluate_full(s_new, e, eps_d0 + dlambda, true);
+      full = yield_state(s_new, e, eps_d0 + dlambda);
       const SimsandPoint& r = full.point;
       if (std::abs(r.f) <= p_.yield_tolerance * std::max(r.p, p_.min_pressure)) break;
       if (it + 1 >= p_.max_iterations) return false;
+      add_gradient(full);
       const Real slope = contract(full.gradient, Dm) + r.p * full.hardening_modulus;
       if (!(slope > 0)) return false;
       dlambda += r.f / slope;
@@ -203,7 +225,8 @@ bool Simsand::backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_
     eps_d = eps_d0 + dlambda;
     // converged: the stress no longer changes, and it lies on the yield surface (last check)
     if (change <= 1e-10 * std::max(std::abs(mean(sig)), p_.min_pressure)) return true;
-    m = full.flow;  // the flow direction at the new end point, already evaluated
+    add_flow(full);  // the flow direction at the new end point (its invariants are evaluated)
+    m = full.flow;
   }
   return false;
 }

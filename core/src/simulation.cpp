@@ -61,6 +61,7 @@ Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
   power_wall_.setZero(n_soil);
   with_kernel<D>(s.numerics.kernel, h_, [&](const auto& k) { w_dx_ = k.value(s.spacing); });
   update_walls_activity();
+  verlet_.configure(2.0 * h_, s.numerics.neighbour_skin * 2.0 * h_);
   // the wall block is sorted by cell once (it moves rigidly); the material every sort_interval
   grid_.build(p_.position, active_, 2.0 * h_);
   if (n_total > n_soil) p_.permute(n_soil, grid_.sorted_order(n_soil, n_total));
@@ -87,14 +88,22 @@ void Simulation<D>::update_walls_activity() {
 }
 
 template <int D>
-void Simulation<D>::build_neighbours() {
-  grid_.build(p_.position, active_, 2.0 * h_);
-  if (spec_.numerics.sort_interval > 0 && steps_ % spec_.numerics.sort_interval == 0) {
-    p_.permute(0, grid_.sorted_order(0, p_.n_soil));
-    grid_.build(p_.position, active_, 2.0 * h_);
+void Simulation<D>::build_neighbours(bool allow_sort) {
+  // the material is re-sorted by cell at fixed steps (not when the list happens to be
+  // rebuilt), so the storage order, and with it every sum, is the same after a restart
+  const bool sort_due = allow_sort && spec_.numerics.sort_interval > 0 &&
+                        steps_ % spec_.numerics.sort_interval == 0;
+  if (sort_due || verlet_.stale(p_.position, active_)) {
+    if (sort_due) {
+      // sorted on cells of the support, not of the list: the order must not depend on the skin
+      grid_.build(p_.position, active_, 2.0 * h_);
+      p_.permute(0, grid_.sorted_order(0, p_.n_soil));
+    }
+    grid_.build(p_.position, active_, verlet_.cell_size());
+    verlet_.rebuild(grid_, p_.position, active_, p_.n_soil);
   }
   with_kernel<D>(spec_.numerics.kernel, h_, [&](const auto& kernel) {
-    grid_.find_pairs(p_.position, active_, p_.n_soil, kernel, pairs_);
+    verlet_.filter_pairs(p_.position, active_, kernel, pairs_);
   });
 }
 
@@ -109,7 +118,7 @@ void Simulation<D>::fill_walls(bool velocity_only) {
     Real sum_w = 0, c = 0;
     Vec<D> v = Vec<D>::Zero();
     Voigt6 sigma = Voigt6::Zero();
-    for (std::int32_t k = pairs_.offset[w]; k < pairs_.offset[w + 1]; ++k) {
+    for (std::int32_t k = pairs_.begin(w); k < pairs_.end(w); ++k) {
       const std::int32_t f = pairs_.j[k];
       const Real wk = pairs_.w[k];
       sum_w += wk;
@@ -162,7 +171,7 @@ void Simulation<D>::fill_walls(bool velocity_only) {
 
 template <int D>
 void Simulation<D>::compute_artificial_stress() {
-  artificial_.setZero(p_.n_total, 6);
+  artificial_.setZero(p_.n_total, D * D);
   const Real eps = spec_.numerics.artificial_stress_epsilon;
   for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
     if (!active_[i]) return;
@@ -172,9 +181,7 @@ void Simulation<D>::compute_artificial_stress() {
     Vec<D> r = Vec<D>::Zero();
     for (int a = 0; a < D; ++a) r[a] = eig.eigenvalues()[a] > 0 ? -eps * eig.eigenvalues()[a] / rho2 : 0;
     const MatD<D> R = eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
-    Mat3 R3 = Mat3::Zero();
-    R3.template topLeftCorner<D, D>() = R;
-    artificial_.row(i) = to_voigt(R3).transpose();
+    Eigen::Map<MatD<D>>(artificial_.data() + D * D * i) = 0.5 * (R + R.transpose());
   });
 }
 
@@ -186,7 +193,7 @@ void Simulation<D>::compute_corrections() {
     MatD<D> C = MatD<D>::Identity();
     if (active_[i] && i < p_.n_soil) {
       MatD<D> M = MatD<D>::Zero();
-      for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+      for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
         const std::int32_t j = pairs_.j[k];
         M -= (p_.mass[j] / p_.density[j]) * pairs_.grad[k] * pairs_.dx[k].transpose();
       }
@@ -214,6 +221,13 @@ void Simulation<D>::compute_forces() {
   // (symmetrised, (C_i + C_j)/2), it conserves momentum and is consistent in the interior, but
   // it made free-surface particles unstable in the geostatic column (stress checkerboard of
   // +-50 rho g H at the top layer), so the force loop keeps the plain kernel gradient.
+  // sigma / rho^2 of every particle once (each pair of the force loop reads two of them)
+  stress_over_rho2_.resize(p_.n_total, D * D);
+  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
+    const Real rho = p_.density[i];
+    const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>() / (rho * rho);
+    Eigen::Map<MatD<D>>(stress_over_rho2_.data() + D * D * i) = s;
+  });
   if (as) force_loop<true>();
   else force_loop<false>();
 }
@@ -228,22 +242,27 @@ void Simulation<D>::force_loop() {
   const std::size_t n_walls = spec_.walls.size();
   const Real dt = dt_;
   const Real kick = 0.5 * (dt_previous_ + dt_);
+  auto scaled = [this](std::ptrdiff_t i) {
+    return Eigen::Map<const MatD<D>>(stress_over_rho2_.data() + D * D * i);
+  };
+  auto artificial = [this](std::ptrdiff_t i) {
+    return Eigen::Map<const MatD<D>>(artificial_.data() + D * D * i);
+  };
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
     const Real rho_i = p_.density[i];
-    const MatD<D> si = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>() / (rho_i * rho_i);
+    const MatD<D> si = scaled(i);
     MatD<D> ri = MatD<D>::Zero();
-    if constexpr (ArtificialStress)
-      ri = to_matrix(artificial_.row(i).transpose()).template topLeftCorner<D, D>();
+    if constexpr (ArtificialStress) ri = artificial(i);
     Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero();
     std::array<Vec<D>, kMaxWalls> a_wall;
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
-    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+    for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
       const Vec<D>& grad = pairs_.grad[k];
       const Vec<D>& dx = pairs_.dx[k];
       const Real rho_j = p_.density[j];
-      MatD<D> term = si + to_matrix(p_.sigma(j)).template topLeftCorner<D, D>() / (rho_j * rho_j);
+      MatD<D> term = si + scaled(j);
       if constexpr (ArtificialStress) {
         const Real ratio = pairs_.w[k] * inv_wdx;
         Real fij;
@@ -253,7 +272,7 @@ void Simulation<D>::force_loop() {
         } else {
           fij = std::pow(ratio, nm.artificial_stress_exponent);
         }
-        term += fij * (ri + to_matrix(artificial_.row(j).transpose()).template topLeftCorner<D, D>());
+        term += fij * (ri + artificial(j));
       }
       Vec<D> a_pair = p_.mass[j] * (term * grad);
       const Vec<D> vij = vi - p_.v(j);
@@ -312,7 +331,7 @@ void Simulation<D>::compute_velocity_gradient(RowBlock<D * D>& L) {
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
     MatD<D> raw = MatD<D>::Zero();
-    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+    for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
       raw += (p_.mass[j] / p_.density[j]) * (p_.v(j) - vi) * pairs_.grad[k].transpose();
     }
@@ -391,7 +410,7 @@ template <int D>
 void Simulation<D>::check_guards() const {
   const auto& lo = spec_.domain_lower;
   const auto& hi = spec_.domain_upper;
-  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) {
+  auto problem = [&](std::ptrdiff_t i) -> const char* {
     const char* what = nullptr;
     if (!p_.velocity.row(i).allFinite()) what = "velocity is not finite";
     else if (!p_.stress.row(i).allFinite()) what = "stress is not finite";
@@ -400,12 +419,15 @@ void Simulation<D>::check_guards() const {
     else
       for (int d = 0; d < D; ++d)
         if (p_.position(i, d) < lo[d] || p_.position(i, d) > hi[d]) what = "position left the domain";
-    if (what) {
-      std::ostringstream msg;
-      msg << "step " << steps_ << ", t = " << time_ << " s: particle " << p_.id[i] << " " << what
-          << " (x = " << p_.position.row(i) << ", v = " << p_.velocity.row(i) << ")";
-      throw GuardError(msg.str());
-    }
+    return what;
+  };
+  // the first offending particle in storage order, whatever the number of threads
+  const std::ptrdiff_t i = find_first(0, p_.n_soil, [&](std::ptrdiff_t k) { return problem(k) != nullptr; });
+  if (i < p_.n_soil) {
+    std::ostringstream msg;
+    msg << "step " << steps_ << ", t = " << time_ << " s: particle " << p_.id[i] << " " << problem(i)
+        << " (x = " << p_.position.row(i) << ", v = " << p_.velocity.row(i) << ")";
+    throw GuardError(msg.str());
   }
   if (guard_.armed) {
     const Real kinetic = kinetic_energy();
@@ -470,7 +492,7 @@ void Simulation<D>::step() {
   };
   PhaseTimes& pt = phase_times_;
   update_walls_activity();
-  build_neighbours();
+  build_neighbours(true);
   lap(pt.neighbours);
   fill_walls(false);
   compute_forces();
@@ -485,28 +507,29 @@ void Simulation<D>::step() {
   compute_velocity_gradient(grad_v_);
   lap(pt.velocity_gradient);
   // stress power with sigma^n and D^{n+1/2}, before the stress is updated
-  Real internal = 0, stress = 0, viscous = 0, friction = 0, damping = 0, wall = 0;
-  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) {
+  const auto power = reduce_sums<6>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 6>& acc) {
     const MatD<D> Li = Eigen::Map<const MatD<D>>(grad_v_.data() + D * D * i).transpose();
     const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>();
-    internal += p_.mass[i] / p_.density[i] * (s.cwiseProduct(0.5 * (Li + Li.transpose()))).sum();
-    stress -= power_stress_[i];
-    viscous -= power_viscous_[i];
-    friction -= power_friction_[i];
-    damping -= power_damping_[i];
-    wall += power_wall_[i];
-  }
+    acc[0] += p_.mass[i] / p_.density[i] * (s.cwiseProduct(0.5 * (Li + Li.transpose()))).sum();
+    acc[1] -= power_stress_[i];
+    acc[2] -= power_viscous_[i];
+    acc[3] -= power_friction_[i];
+    acc[4] -= power_damping_[i];
+    acc[5] += power_wall_[i];
+  });
   lap(pt.integration);
   update_density_and_stress(grad_v_);
   lap(pt.stress_update);
   drift();
-  ledger_.internal += dt_ * internal;
-  ledger_.stress += kick * stress;
-  ledger_.viscous += kick * viscous;
-  ledger_.friction += kick * friction;
-  ledger_.damping += kick * damping;
-  ledger_.wall += kick * wall;
-  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) ledger_.contact += contact_loss_[i];
+  ledger_.internal += dt_ * power[0];
+  ledger_.stress += kick * power[1];
+  ledger_.viscous += kick * power[2];
+  ledger_.friction += kick * power[3];
+  ledger_.damping += kick * power[4];
+  ledger_.wall += kick * power[5];
+  ledger_.contact += reduce_sums<1>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1>& acc) {
+    acc[0] += contact_loss_[i];
+  })[0];
   time_ += dt_;
   ++steps_;
   check_guards();
@@ -541,25 +564,22 @@ long Simulation<D>::advance(Real t_target, long max_steps,
 
 template <int D>
 Real Simulation<D>::kinetic_energy() const {
-  Real e = 0;
-  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) e += 0.5 * p_.mass[i] * p_.velocity.row(i).squaredNorm();
-  return e;
+  return reduce_sums<1>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1>& acc) {
+    acc[0] += 0.5 * p_.mass[i] * p_.velocity.row(i).squaredNorm();
+  })[0];
 }
 
 template <int D>
 Real Simulation<D>::potential_energy() const {
-  Real e = 0;
-  for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i) e -= p_.mass[i] * spec_.gravity.dot(p_.x(i));
-  return e;
+  return reduce_sums<1>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1>& acc) {
+    acc[0] -= p_.mass[i] * spec_.gravity.dot(p_.x(i));
+  })[0];
 }
 
 template <int D>
 RowBlock<D * D> Simulation<D>::velocity_gradient() {
   update_walls_activity();
-  grid_.build(p_.position, active_, 2.0 * h_);
-  with_kernel<D>(spec_.numerics.kernel, h_, [&](const auto& kernel) {
-    grid_.find_pairs(p_.position, active_, p_.n_soil, kernel, pairs_);
-  });
+  build_neighbours(false);
   fill_walls(false);
   if (spec_.numerics.gradient_correction) compute_corrections();
   RowBlock<D * D> L;

@@ -7,8 +7,8 @@
 //     W(q) = alpha_D { 1 - 1.5 q^2 + 0.75 q^3 (q < 1);  0.25 (2 - q)^3 (1 <= q < 2) },
 //     alpha_2 = 10 / (7 pi h^2),  alpha_3 = 1 / (pi h^3).
 //
-// Each kernel is a small value type with value(r) and derivative(r) = dW/dr; the gradient with
-// respect to x_i of W(|x_i - x_j|) is derivative(r) (x_i - x_j)/r. The kernel type is a template
+// Each kernel is a small value type with value(r), derivative(r) = dW/dr and gradient_factor(r)
+// = dW/dr / r; the gradient with respect to x_i of W(|x_i - x_j|) is gradient_factor(r) (x_i - x_j). The kernel type is a template
 // parameter of the pair computation, so the hot loop never asks which kernel the scene chose.
 #pragma once
 
@@ -48,6 +48,13 @@ struct WendlandC2 {
     const Real a = 1.0 - 0.5 * q;
     return -5.0 * norm * q * a * a * a * inv_h;
   }
+  /// dW/dr / r = -5 alpha (1 - q/2)^3 / h^2: the gradient's factor without a division by r
+  Real gradient_factor(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const Real a = 1.0 - 0.5 * q;
+    return -5.0 * norm * a * a * a * inv_h * inv_h;
+  }
 };
 
 template <int D>
@@ -70,6 +77,14 @@ struct CubicSpline {
     if (q < 1.0) return norm * (-3.0 * q + 2.25 * q * q) * inv_h;
     const Real b = 2.0 - q;
     return -norm * 0.75 * b * b * inv_h;
+  }
+  /// dW/dr / r (the inner part without a division by r)
+  Real gradient_factor(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    if (q < 1.0) return norm * (-3.0 + 2.25 * q) * inv_h * inv_h;
+    const Real b = 2.0 - q;
+    return -norm * 0.75 * b * b * inv_h / r;
   }
 };
 

@@ -1,10 +1,17 @@
-// Neighbour search in O(N): a uniform cell grid of cell size = kernel support (2h), rebuilt every
-// step by a counting sort, and a compressed neighbour list that caches the pair data of the step
-// (j, W_ij, grad_i W_ij, x_i - x_j) so that every later pass of the step reuses it.
+// Neighbour search in O(N), in two layers:
+//  - a Verlet list (Verlet 1967; the "skin" of molecular dynamics): a uniform cell grid of cell
+//    size support + skin, binned by a counting sort, gives every particle its candidates within
+//    support + skin. It is rebuilt only when some particle has moved more than skin / 2 since
+//    the last build (then no pair can have come within the support unseen), when the set of
+//    active particles changes, or when the material is re-sorted by cell;
+//  - every step, the pair list of the step is filtered from the candidates (r < support) with
+//    the pair data cached (j, W_ij, grad_i W_ij, x_i - x_j), so every later pass reuses it.
 //
 // Who sees whom: a material particle sees every active particle within the support (material
 // and wall dummies); a wall dummy sees only material particles (it is filled from them).
-// The list order is fixed by (cell, index), so every loop over it is deterministic.
+// Each particle's candidates, and so its pairs, are in ascending j: the pair list of a step is
+// the same, in the same order, whatever the skin and whenever the candidates were built, so
+// the results do not depend on the skin, on a restart, or on the number of threads.
 #pragma once
 
 #include <array>
@@ -16,14 +23,20 @@
 
 namespace sphsand {
 
+/// The pairs of one step. They sit in the slots of the candidates, so the pairs of i are
+/// [begin(i), end(i)) with gaps between particles (one pass fills them, no compaction).
 template <int D>
 struct PairList {
-  std::vector<std::int32_t> offset;  ///< size n_total + 1; pairs of i are [offset[i], offset[i+1])
+  std::vector<std::int32_t> first;   ///< size n_total + 1: the candidate slots of i start here
+  std::vector<std::int32_t> last;    ///< size n_total: one past the last pair of i
   std::vector<std::int32_t> j;
   std::vector<Real> w;               ///< W(|x_i - x_j|)
   std::vector<Vec<D>> grad;          ///< grad_i W_ij = W'(r) (x_i - x_j) / r
   std::vector<Vec<D>> dx;            ///< x_i - x_j
-  std::size_t size() const { return j.size(); }
+  std::size_t count = 0;             ///< number of pairs
+  std::int32_t begin(std::ptrdiff_t i) const { return first[i]; }
+  std::int32_t end(std::ptrdiff_t i) const { return last[i]; }
+  std::size_t size() const { return count; }
 };
 
 template <int D>
@@ -35,11 +48,12 @@ class CellGrid {
   /// Stable order of rows [begin, end) by cell index (used to re-sort the material block).
   std::vector<std::int32_t> sorted_order(std::ptrdiff_t begin, std::ptrdiff_t end) const;
 
-  /// Fills `pairs` for every particle (see the header comment for who sees whom), with the
-  /// pair data computed by `kernel`. `n_soil` splits material and wall rows.
-  template <class Kernel>
-  void find_pairs(const RowBlock<D>& position, const std::vector<char>& active,
-                  std::ptrdiff_t n_soil, const Kernel& kernel, PairList<D>& pairs) const;
+  /// Candidates of every active particle within `radius` (see the header comment for who sees
+  /// whom), each particle's in ascending j; `n_soil` splits material and wall rows. The cell
+  /// size of the last build() must be at least `radius`.
+  void find_candidates(const RowBlock<D>& position, const std::vector<char>& active,
+                       std::ptrdiff_t n_soil, Real radius, std::vector<std::int32_t>& offset,
+                       std::vector<std::int32_t>& j) const;
 
   std::ptrdiff_t cell_of(std::ptrdiff_t i) const { return cell_index_[i]; }
 
@@ -54,6 +68,40 @@ class CellGrid {
   std::vector<std::int64_t> cell_index_;   ///< per particle, -1 when inactive
   std::vector<std::int32_t> cell_start_;   ///< per cell + 1
   std::vector<std::int32_t> cell_items_;   ///< particle rows, by cell then by row
+};
+
+/// The candidate (Verlet) list and its validity test; see the header comment.
+template <int D>
+class VerletList {
+ public:
+  /// `support`: kernel support radius 2h; `skin`: extra radius of the candidates (m, >= 0).
+  void configure(Real support, Real skin) {
+    support_ = support;
+    skin_ = skin;
+    valid_ = false;
+  }
+  Real cell_size() const { return support_ + skin_; }
+  /// True when the candidates may miss a pair within the support (see the header comment).
+  bool stale(const RowBlock<D>& position, const std::vector<char>& active) const;
+  /// Rebuilds the candidates from `grid`, which must have been built from `position` with
+  /// cell_size() cells, and remembers the positions and the active set.
+  void rebuild(const CellGrid<D>& grid, const RowBlock<D>& position,
+               const std::vector<char>& active, std::ptrdiff_t n_soil);
+  void invalidate() { valid_ = false; }
+  /// The pairs within the support, in candidate order, with the pair data of `kernel`.
+  template <class Kernel>
+  void filter_pairs(const RowBlock<D>& position, const std::vector<char>& active,
+                    const Kernel& kernel, PairList<D>& pairs) const;
+  long builds() const { return builds_; }
+  std::size_t size() const { return j_.size(); }
+
+ private:
+  Real support_ = 0, skin_ = 0;
+  bool valid_ = false;
+  long builds_ = 0;
+  std::vector<std::int32_t> offset_, j_;
+  RowBlock<D> reference_;          ///< positions at the last build
+  std::vector<char> active_;       ///< the active set at the last build
 };
 
 }  // namespace sphsand

@@ -1,11 +1,14 @@
 // The one place that owns the parallel loop. Physics code says what happens to particle i and
 // hands that to for_each_particle; no other file of the engine carries an OpenMP pragma.
 // Loops are gather style (each i writes only its own outputs), so the results do not depend on
-// the number of threads. Reductions that need a sum are done serially in index order by the
-// caller (or through reduce_max, which is order independent).
+// the number of threads. Reductions go through reduce_sums (fixed chunks summed in order),
+// reduce_max and find_first (order independent), which keep that property.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -47,6 +50,57 @@ inline double reduce_max(std::ptrdiff_t begin, std::ptrdiff_t end, double init, 
     if (v > result) result = v;
   }
   return result;
+}
+
+/// Chunk size of reduce_sums: fixed, so the partial sums, and the order in which they are
+/// added, do not depend on the number of threads.
+constexpr std::ptrdiff_t kSumChunk = 1024;
+
+/// K sums over i of the terms f(i, acc) adds to acc (an std::array<double, K>), summed in
+/// fixed chunks of kSumChunk items and then over the chunks in order: the same result, to the
+/// last bit, on any number of threads.
+template <int K, class F>
+inline std::array<double, K> reduce_sums(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
+  const std::ptrdiff_t n = end > begin ? end - begin : 0;
+  const std::ptrdiff_t chunks = (n + kSumChunk - 1) / kSumChunk;
+  std::vector<std::array<double, K>> partial(chunks);
+  auto chunk_sum = [&](std::ptrdiff_t c) {
+    std::array<double, K> acc{};
+    const std::ptrdiff_t a = begin + c * kSumChunk, b = std::min(end, a + kSumChunk);
+    for (std::ptrdiff_t i = a; i < b; ++i) f(i, acc);
+    partial[c] = acc;
+  };
+#ifdef _OPENMP
+  if (n >= kSerialThreshold) {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t c = 0; c < chunks; ++c) chunk_sum(c);
+  } else {
+    for (std::ptrdiff_t c = 0; c < chunks; ++c) chunk_sum(c);
+  }
+#else
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) chunk_sum(c);
+#endif
+  std::array<double, K> total{};
+  for (const auto& acc : partial)
+    for (int k = 0; k < K; ++k) total[k] += acc[k];
+  return total;
+}
+
+/// The smallest i in [begin, end) with bad(i), or end (order independent).
+template <class F>
+inline std::ptrdiff_t find_first(std::ptrdiff_t begin, std::ptrdiff_t end, F&& bad) {
+  std::ptrdiff_t first = end;
+#ifdef _OPENMP
+  if (end - begin >= kSerialThreshold) {
+#pragma omp parallel for schedule(static) reduction(min : first)
+    for (std::ptrdiff_t i = begin; i < end; ++i)
+      if (i < first && bad(i)) first = i;
+    return first;
+  }
+#endif
+  for (std::ptrdiff_t i = begin; i < end; ++i)
+    if (bad(i)) return i;
+  return first;
 }
 
 inline int max_threads() {

@@ -106,10 +106,17 @@ class Simulation {
   Clock clock() const { return {time_, dt_, dt_previous_, steps_}; }
   void set_clock(const Clock& c);
   void set_ledger(const EnergyLedger& l) { ledger_ = l; }
+  /// Forces a rebuild of the neighbour candidates at the next step (after positions were set).
+  void invalidate_neighbours() { verlet_.invalidate(); }
+  /// How often the neighbour candidates were rebuilt, and how many there are (benchmarks).
+  long neighbour_builds() const { return verlet_.builds(); }
+  std::size_t n_candidates() const { return verlet_.size(); }
 
  private:
   void update_walls_activity();
-  void build_neighbours();
+  /// The pairs of this step (Verlet list, rebuilt when stale; the material re-sorted by cell
+  /// every sort_interval steps when allow_sort).
+  void build_neighbours(bool allow_sort);
   void fill_walls(bool velocity_only);
   void compute_forces();
   template <bool ArtificialStress>
@@ -126,10 +133,12 @@ class Simulation {
   std::shared_ptr<const ConstitutiveModel> model_;
   Particles<D> p_;
   CellGrid<D> grid_;
+  VerletList<D> verlet_;
   PairList<D> pairs_;
   std::vector<char> active_;
   std::vector<Vec<D>> wall_velocity_;  ///< per wall at the current time
-  RowBlock<6> artificial_;             ///< R_i, Voigt (only when enabled)
+  RowBlock<D * D> artificial_;         ///< R_i, D x D (only when enabled)
+  RowBlock<D * D> stress_over_rho2_;   ///< sigma_i / rho_i^2, D x D, for the force loop
   RowBlock<D * D> grad_v_;
   RowBlock<D * D> correction_;         ///< C_i = M_i^{-1} (Bonet & Lok), row-major, when enabled
   Column contact_loss_;                ///< per particle, this step (drift)

@@ -80,14 +80,22 @@ class Simsand final : public ModelBase<Simsand> {
 
  private:
   struct Strength { Real m, dm_dp, dm_ds3; };
+  /// One state, evaluated in stages that share the invariants and the pow/exp calls: the yield
+  /// function first (all an elastic point needs), then df/dsigma' and dg/dsigma' on demand.
   struct Full {
-    SimsandPoint point;
-    Voigt6 gradient = Voigt6::Zero();  ///< df/dsigma'
-    Voigt6 flow = Voigt6::Zero();      ///< dg/dsigma'
+    SimsandPoint point;                ///< bulk, shear only from evaluate(); m_pt from add_flow
+    Voigt6 deviator = Voigt6::Zero();  ///< s
+    Real J2 = 0, J3 = 0, pe = 0;       ///< invariants of s; max(p', p_min)
+    Real log_ratio = 0;                ///< ln(e_c / e)
+    Real chi = 0;                      ///< eps_d / (k_p + eps_d)
+    Real dm_dp = 0, dm_ds3 = 0;        ///< derivatives of the Lode-scaled M_p
+    Voigt6 gradient = Voigt6::Zero();  ///< df/dsigma' (add_gradient)
+    Voigt6 flow = Voigt6::Zero();      ///< dg/dsigma' (add_flow)
     Real hardening_modulus = 0;        ///< dH/d eps_d
   };
-  /// Everything of one state in one pass (the invariants and the pow/exp calls once).
-  Full evaluate_full(const Voigt6& sigma_eff, Real void_ratio, Real eps_d, bool gradients) const;
+  Full yield_state(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
+  void add_gradient(Full& full) const;
+  void add_flow(Full& full) const;
   Strength strength(Real tan_phi, Real dtan_dp, Real s3) const;
   /// K and G at max(p', p_min) alone (the elastic predictor and the wave speed need no strength).
   struct Moduli { Real bulk, shear; };
@@ -95,7 +103,7 @@ class Simsand final : public ModelBase<Simsand> {
   /// One sub-step; returns false when the cutting plane did not converge.
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
   bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,
-                      Real G) const;
+                      Real G, Full start) const;
   SimsandParams p_;
   Real tan_mu_ = 0;
 };
