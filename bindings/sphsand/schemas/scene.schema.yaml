@@ -222,8 +222,8 @@ $defs:
       gradient_correction: {type: boolean, default: true, description: "Bonet & Lok (1999) corrected velocity gradient (objective under rigid rotation near free surfaces)"}
       correction_floor: {type: number, minimum: 0, maximum: 1, default: 0.2, description: "the Bonet-Lok correction applies where the smallest singular value of the moment matrix M is at least this (M = I with a full support, 0.5 at a flat free surface, 0.25 at a corner); below it the plain gradient (an ill-conditioned correction feeds energy into thin fronts and spray)"}
       damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
-      sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 10, description: "re-sort the material particles by cell every n steps (memory locality; 0 = never). Changes the cost and the summation order (round-off), not the scheme"}
-      neighbour_skin: {type: number, minimum: 0, maximum: 1, default: 0.1, description: "Verlet skin as a fraction of the kernel support 2h: neighbour candidates within (1 + skin) 2h are reused until a particle has moved skin h (0 = rebuilt every step). Changes the cost, not the result"}
+      sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 50, description: "re-sort the material particles by cell every n steps (memory locality; 0 = never). Changes the cost and the summation order (round-off), not the scheme"}
+      neighbour_skin: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "Verlet skin as a fraction of the kernel support 2h: neighbour candidates within (1 + skin) 2h are reused until a particle has moved skin h (0 = rebuilt every step). Changes the cost, not the result"}
       max_particles: {type: integer, minimum: 1, maximum: 1000000000, default: 5000000, description: "refuse scenes with more material particles (a guard against a mistyped spacing exhausting memory)"}
       threads: {type: integer, minimum: 0, maximum: 1024, default: 0, description: "OpenMP threads, 0 = environment default"}
 

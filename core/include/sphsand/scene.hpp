@@ -30,10 +30,10 @@ struct Numerics {
   bool gradient_correction = true;   ///< Bonet & Lok (1999) corrected velocity gradient
   Real correction_floor = 0.2;       ///< smallest singular value of M for the correction
   Real damping = 0.0;             ///< viscous damping coefficient c_d (1/s): a -= c_d v
-  int sort_interval = 10;         ///< re-sort material particles by cell every n steps
+  int sort_interval = 50;         ///< re-sort material particles by cell every n steps
   /// Verlet skin as a fraction of the support 2h: the candidates within (1 + skin) 2h are kept
   /// until a particle has moved skin h; 0 = rebuilt every step. Changes the cost, not the result.
-  Real neighbour_skin = 0.1;
+  Real neighbour_skin = 0.05;
 };
 
 template <int D>
