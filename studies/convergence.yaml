@@ -3,7 +3,7 @@
 # against the finest run, with its wall time (results/convergence/convergence.csv and
 # figures/pareto.png). Long: the finest runs take hours (README, Performance).
 name: convergence
-description: "a = 1.5 and 7, e0 = 0.95: spacing 10 to 1.25 mm, CFL, kernel, h/dx, gradient correction, sorting, 2D vs 3D"
+description: "a = 1.5 and 7, e0 = 0.95: spacing 10 to 1.25 mm, CFL, kernel, h/dx, gradient correction, sorting, neighbour skin, 2D vs 3D"
 scene:
   scene: column
   spacing: 0.005
@@ -25,6 +25,7 @@ variants:
   - {name: dx5_hdx2.0, numerics: {h_over_dx: 2.0}}
   - {name: dx5_plain, description: "no Bonet-Lok gradient correction", numerics: {gradient_correction: false}}
   - {name: dx5_nosort, description: "no re-sorting of particles by cell", numerics: {sort_interval: 0}}
+  - {name: dx5_skin0, description: "neighbour candidates rebuilt every step (no Verlet skin): the same result, bit for bit", numerics: {neighbour_skin: 0.0}, aspect_ratio: [1.5]}
   - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
 threads: 1
 t_max: 8.0
