@@ -1,6 +1,6 @@
-"""Results are bitwise identical with 1 and 2 OpenMP threads (gather-style loops, serial
-reductions in index order): a Drucker-Prager collapse of 2,560 particles (above the serial
-threshold of 2,048, so the parallel path runs), 300 steps."""
+"""Results are bitwise identical with 1 and 2 OpenMP threads (gather-style loops; sums over
+fixed chunks added in order): a Drucker-Prager collapse of 2,560 particles (above the serial
+threshold of 2,048, so the parallel path runs), 300 steps: the fields and the energy ledger."""
 
 import numpy as np
 
@@ -19,7 +19,10 @@ def collapse(threads):
     sim = Simulation(scene)
     for _ in range(300):
         sim.step()
-    return {name: np.array(sim.field(name)) for name in ("position", "velocity", "stress", "density", "deviatoric_plastic_strain")}
+    out = {name: np.array(sim.field(name)) for name in ("position", "velocity", "stress", "density", "deviatoric_plastic_strain")}
+    out.update({f"ledger_{k}": np.array(v) for k, v in sim.ledger().items()})
+    out["kinetic_energy"] = np.array(sim.engine.kinetic_energy())
+    return out
 
 
 def test_bitwise_identical_1_and_2_threads():
