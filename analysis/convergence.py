@@ -30,6 +30,7 @@ def table(ds, reference) -> pd.DataFrame:
                     "runout_deviation": (r - r_ref) / r_ref if np.isfinite(r_ref) else np.nan,
                     "height_deviation": (h - h_ref) / h_ref if np.isfinite(h_ref) else np.nan,
                     "reference": ref_name,
+                    "engine_revision": str(p.engine_revision.values) if "engine_revision" in p else "",
                 })
     df = pd.DataFrame(rows)
     df["deviation"] = np.maximum(df["runout_deviation"].abs(), df["height_deviation"].abs())

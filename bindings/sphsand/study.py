@@ -165,6 +165,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed", "dimension")}
     reason = np.full(shape, "missing", dtype=object)
     error = np.full(shape, "", dtype=object)
+    revision = np.full(shape, "", dtype=object)
     seen = set()
     for path in paths:
         ds = io.open_record(path)
@@ -190,6 +191,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         meta_i["dimension"][key] = int(scene.get("dimension", 2))
         reason[key] = ds.attrs["stop_reason"]
         error[key] = ds.attrs.get("error", "")
+        revision[key] = ds.attrs.get("git_revision", "")
     expected = {(v_vals.index(v), a_vals.index(a), e_vals.index(e)) for a, e, v in grid_points(study).values()}
     for key in np.ndindex(*shape):
         if key not in expected:
@@ -220,6 +222,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         out_ds[k] = (dims2, meta_i[k], {"units": "1", "long_name": long_name})
     out_ds["stop_reason"] = (dims2, reason.astype(str), {"long_name": "rest, t_end, max_steps, failed, missing or not_in_study"})
     out_ds["error"] = (dims2, error.astype(str), {"long_name": "failure reason of the run"})
+    out_ds["engine_revision"] = (dims2, revision.astype(str), {"long_name": "git revision of the engine that ran the point (its wall time belongs to it)"})
     if v_vals == [None]:
         out_ds = out_ds.isel(variant=0, drop=True)
     out_ds.attrs.update({"Conventions": "CF-1.8", "title": f"sphsand study {study['name']}",

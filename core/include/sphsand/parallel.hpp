@@ -31,6 +31,25 @@ inline void for_each_particle(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
   for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
 }
 
+/// Items per chunk handed out to the threads by for_each_particle_uneven.
+constexpr std::ptrdiff_t kUnevenChunk = 128;
+
+/// As for_each_particle, for loops whose cost varies from item to item (the constitutive
+/// update: an elastic point costs one yield test, a plastic one a return mapping, and plastic
+/// points cluster in space, so equal static blocks leave one thread waiting). Chunks are taken
+/// dynamically; each item still writes only its own outputs, so the result is the same.
+template <class F>
+inline void for_each_particle_uneven(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
+#ifdef _OPENMP
+  if (end - begin >= kSerialThreshold) {
+#pragma omp parallel for schedule(dynamic, kUnevenChunk)
+    for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
+    return;
+  }
+#endif
+  for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
+}
+
 /// max over i of f(i) (order independent, so thread-count independent); returns init if empty.
 template <class F>
 inline double reduce_max(std::ptrdiff_t begin, std::ptrdiff_t end, double init, F&& f) {

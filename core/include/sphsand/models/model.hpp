@@ -55,7 +55,7 @@ class ModelBase : public ConstitutiveModel {
   }
   void update_all(std::ptrdiff_t n, Real* stress, const Real* strain_increment,
                   Real* state) const override {
-    for_each_particle(0, n, [&](std::ptrdiff_t i) {
+    for_each_particle_uneven(0, n, [&](std::ptrdiff_t i) {
       Eigen::Map<Voigt6> sigma(stress + 6 * i);
       Voigt6 s = sigma;
       State st;
