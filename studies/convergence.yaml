@@ -25,6 +25,17 @@ variants:
   - {name: dx5_hdx2.0, numerics: {h_over_dx: 2.0}}
   - {name: dx5_plain, description: "no Bonet-Lok gradient correction", numerics: {gradient_correction: false}}
   - {name: dx5_nosort, description: "no re-sorting of particles by cell", numerics: {sort_interval: 0}}
+  # round-off ensemble: the re-sort interval changes only the storage order of the particles,
+  # hence the order of every sum (round-off), not the scheme: the spread of these runs is the
+  # reproducibility of a final runout at that spacing
+  - {name: dx10_sort10, spacing: 0.010, numerics: {sort_interval: 10}, aspect_ratio: [1.5]}
+  - {name: dx10_sort20, spacing: 0.010, numerics: {sort_interval: 20}, aspect_ratio: [1.5]}
+  - {name: dx10_sort100, spacing: 0.010, numerics: {sort_interval: 100}, aspect_ratio: [1.5]}
+  - {name: dx10_nosort, spacing: 0.010, numerics: {sort_interval: 0}, aspect_ratio: [1.5]}
+  - {name: dx5_sort10, numerics: {sort_interval: 10}, aspect_ratio: [1.5]}
+  - {name: dx5_sort20, numerics: {sort_interval: 20}, aspect_ratio: [1.5]}
+  - {name: dx5_sort100, numerics: {sort_interval: 100}, aspect_ratio: [1.5]}
+  - {name: dx2.5_nosort, spacing: 0.0025, numerics: {sort_interval: 0}, aspect_ratio: [1.5]}
   - {name: dx5_skin0, description: "neighbour candidates rebuilt every step (no Verlet skin): the same result, bit for bit", numerics: {neighbour_skin: 0.0}, aspect_ratio: [1.5]}
   - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
 threads: 1
