@@ -3,14 +3,18 @@ angular momentum of a spinning elastic disc drifts only slowly (the stress form 
 conserve it exactly): its drift over a quarter turn is measured and bounded."""
 
 import numpy as np
+import pytest
 
 from sphsand import Simulation
 
 from scenes import ELASTIC, block
 
 
-def test_linear_momentum_round_off(rng):
+# n = 4 takes the force loop's fourth-power form, n = 3 the general pow() form
+@pytest.mark.parametrize("exponent", [4.0, 3.0])
+def test_linear_momentum_round_off(rng, exponent):
     sim = Simulation(block([0, 0], [0.1, 0.08], 0.005, numerics={"artificial_stress": True,
+                                                                  "artificial_stress_exponent": exponent,
                                                                   "viscosity_beta": 1.0}))
     v = rng.normal(0.0, 0.5, size=sim.velocity.shape)
     sim.velocity[:] = v

@@ -162,14 +162,6 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
   if (std::abs(kernel.support() - support_) > 1e-12 * support_)
     throw std::logic_error("kernel support differs from the neighbour list's");
   const Real support2 = support_ * support_;
-  auto distance2 = [&](const Real* xi, const Real* xj) {
-    Real r2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      const Real e = xi[d] - xj[d];
-      r2 += e * e;
-    }
-    return r2;
-  };
   pairs.first = offset_;
   pairs.last.assign(n, 0);
   const std::size_t capacity = j_.size();
@@ -185,10 +177,13 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
       for (std::int32_t c = offset_[i]; c < offset_[i + 1]; ++c) {
         const std::int32_t j = j_[c];
         const Real* xj = x + D * j;
-        const Real r2 = distance2(xi, xj);
-        if (!(r2 < support2)) continue;
         Vec<D> e;
-        for (int d = 0; d < D; ++d) e[d] = xi[d] - xj[d];
+        Real r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          e[d] = xi[d] - xj[d];
+          r2 += e[d] * e[d];
+        }
+        if (!(r2 < support2)) continue;
         const Real r = std::sqrt(r2);
         pairs.j[p] = j;
         pairs.w[p] = kernel.value(r);

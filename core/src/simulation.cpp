@@ -228,17 +228,19 @@ void Simulation<D>::compute_forces() {
     const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>() / (rho * rho);
     Eigen::Map<MatD<D>>(stress_over_rho2_.data() + D * D * i) = s;
   });
-  if (as) force_loop<true>();
-  else force_loop<false>();
+  // the scene chooses the artificial-stress form once; the pair loop does not ask
+  if (!as) force_loop<ArtificialStress::off>();
+  else if (spec_.numerics.artificial_stress_exponent == 4.0) force_loop<ArtificialStress::fourth_power>();
+  else force_loop<ArtificialStress::any_power>();
 }
 
 template <int D>
-template <bool ArtificialStress>
+template <typename Simulation<D>::ArtificialStress Form>
 void Simulation<D>::force_loop() {
+  constexpr bool with_artificial_stress = Form != ArtificialStress::off;
   const Numerics& nm = spec_.numerics;
   const Real h = h_, eta2 = 0.01 * h_ * h_;
   const Real inv_wdx = 1.0 / w_dx_;
-  const int integer_exponent = nm.artificial_stress_exponent == 4.0 ? 4 : 0;
   const std::size_t n_walls = spec_.walls.size();
   const Real dt = dt_;
   const Real kick = 0.5 * (dt_previous_ + dt_);
@@ -253,7 +255,7 @@ void Simulation<D>::force_loop() {
     const Real rho_i = p_.density[i];
     const MatD<D> si = scaled(i);
     MatD<D> ri = MatD<D>::Zero();
-    if constexpr (ArtificialStress) ri = artificial(i);
+    if constexpr (with_artificial_stress) ri = artificial(i);
     Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero();
     std::array<Vec<D>, kMaxWalls> a_wall;
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
@@ -263,10 +265,10 @@ void Simulation<D>::force_loop() {
       const Vec<D>& dx = pairs_.dx[k];
       const Real rho_j = p_.density[j];
       MatD<D> term = si + scaled(j);
-      if constexpr (ArtificialStress) {
+      if constexpr (with_artificial_stress) {
         const Real ratio = pairs_.w[k] * inv_wdx;
         Real fij;
-        if (integer_exponent == 4) {  // the usual n = 4 (Gray et al. 2001): no pow() per pair
+        if constexpr (Form == ArtificialStress::fourth_power) {  // the usual n = 4 (Gray et al. 2001)
           const Real r2 = ratio * ratio;
           fij = r2 * r2;
         } else {
@@ -430,8 +432,12 @@ void Simulation<D>::check_guards() const {
     throw GuardError(msg.str());
   }
   if (guard_.armed) {
-    const Real kinetic = kinetic_energy();
-    const Real released = guard_.potential - potential_energy();
+    const auto energy = reduce_sums<2>(0, p_.n_soil, [&](std::ptrdiff_t k, std::array<double, 2>& acc) {
+      acc[0] += 0.5 * p_.mass[k] * p_.velocity.row(k).squaredNorm();
+      acc[1] -= p_.mass[k] * spec_.gravity.dot(p_.x(k));
+    });
+    const Real kinetic = energy[0];
+    const Real released = guard_.potential - energy[1];
     const Real supplied = std::max(released + std::max(ledger_.wall, 0.0), 0.0) + guard_.kinetic;
     if (kinetic > (1.0 + guard_.limit) * supplied + guard_.limit * guard_.scale) {
       std::ptrdiff_t fastest = 0;

@@ -8,8 +8,9 @@
 //     alpha_2 = 10 / (7 pi h^2),  alpha_3 = 1 / (pi h^3).
 //
 // Each kernel is a small value type with value(r), derivative(r) = dW/dr and gradient_factor(r)
-// = dW/dr / r; the gradient with respect to x_i of W(|x_i - x_j|) is gradient_factor(r) (x_i - x_j). The kernel type is a template
-// parameter of the pair computation, so the hot loop never asks which kernel the scene chose.
+// = dW/dr / r; the gradient with respect to x_i of W(|x_i - x_j|) is gradient_factor(r)
+// (x_i - x_j). The kernel type is a template parameter of the pair computation, so the hot loop
+// never asks which kernel the scene chose.
 #pragma once
 
 #include <stdexcept>

@@ -119,7 +119,9 @@ class Simulation {
   void build_neighbours(bool allow_sort);
   void fill_walls(bool velocity_only);
   void compute_forces();
-  template <bool ArtificialStress>
+  /// The artificial-stress form of the force loop, fixed at compile time.
+  enum class ArtificialStress { off, fourth_power, any_power };
+  template <ArtificialStress Form>
   void force_loop();
   void compute_artificial_stress();
   void compute_corrections();
