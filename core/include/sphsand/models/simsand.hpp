@@ -10,11 +10,17 @@
 //   yield        f = q - H p',  H = M_p eps_d^p / (k_p + eps_d^p)   (Table 1's q/p' - H times p')
 //   flow         dg/dp' = A_d (M_pt - q/p'),  dg/dq = 1
 //   void ratio   de = -(1 + e) d eps_v
-// Stress integration: cutting plane (Ortiz & Simo 1986) as the predictor, refined to the
-// backward-Euler return (flow direction at the final stress), with automatic sub-stepping when
-// an increment is too large or a return fails; see simsand.cpp. Low-pressure safeguards (physics.md 1.4): stiffness from max(p', p_min), tension
-// cut-off to the apex p' = p_t, the yield test in the multiplied form (no division by p'), the
-// void ratio kept in [void_ratio_lower, void_ratio_upper].
+// Stress integration (simsand_return.cpp): explicit moduli per sub-step, elastic trial, and the
+// backward-Euler (closest-point) return sigma' = trial - dlambda D:m(sigma'), f = 0. Because
+// dg/dq = 1, the deviatoric part of D:m is 3G s/q: the deviator stays parallel to the trial
+// one (a radial return, as in J2 plasticity; Simo & Hughes 1998, Computational Inelasticity)
+// and the Lode angle keeps its trial value, so the return is a Newton solve on (p', dlambda)
+// alone with q = q_trial - 3G dlambda (physics.md 1.3's cutting plane, Ortiz & Simo 1986,
+// moves along the same path with the flow direction of each iterate; the Newton solve returns
+// to the backward-Euler point in 2-4 evaluations). Automatic sub-stepping when an increment is too
+// large or a return fails. Low-pressure safeguards (physics.md 1.4): stiffness from
+// max(p', p_min), tension cut-off to the apex p' = p_t, the yield test in the multiplied form
+// (no division by p'), the void ratio kept in [void_ratio_lower, void_ratio_upper].
 // State: [void_ratio, deviatoric_plastic_strain].
 #pragma once
 
@@ -79,7 +85,7 @@ class Simsand final : public ModelBase<Simsand> {
   const SimsandParams& params() const { return p_; }
 
  private:
-  struct Strength { Real m, dm_dp, dm_ds3; };
+  struct Strength { Real m, dm_dtan, dm_ds3; };  ///< M(tan phi, S3) and its derivatives
   /// One state, evaluated in stages that share the invariants and the pow/exp calls: the yield
   /// function first (all an elastic point needs), then df/dsigma' and dg/dsigma' on demand.
   struct Full {
@@ -96,16 +102,22 @@ class Simsand final : public ModelBase<Simsand> {
   Full yield_state(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
   void add_gradient(Full& full) const;
   void add_flow(Full& full) const;
-  Strength strength(Real tan_phi, Real dtan_dp, Real s3) const;
+  Strength strength(Real tan_phi, Real s3) const;
+  /// M_p, M_pt and their p'-derivatives at (p', e) for a fixed Lode S3: all the return needs.
+  /// radial() gives M_p (all the yield test of an elastic point needs), then
+  /// add_phase_transformation() M_pt.
+  struct Radial { Real pe, log_ratio, dlog_dp, m_peak, dm_peak_dp, m_pt, dm_pt_dp; };
+  Radial radial(Real p, Real void_ratio, Real s3) const;
+  void add_phase_transformation(Radial& r, Real s3) const;
   /// K and G at max(p', p_min) alone (the elastic predictor and the wave speed need no strength).
   struct Moduli { Real bulk, shear; };
   Moduli moduli(Real p, Real void_ratio) const;
-  /// One sub-step; returns false when the cutting plane did not converge.
+  /// One sub-step; returns false when the return did not converge (the caller sub-steps).
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
-  bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,
-                      Real G, Full start) const;
   SimsandParams p_;
   Real tan_mu_ = 0;
+  Real inv_atmospheric_ = 0, shear_over_bulk_ = 0;
+  bool square_root_stiffness_ = false;  ///< n = 0.5 (Toyoura): (p'/p_at)^n as one sqrt
 };
 
 }  // namespace sphsand
