@@ -167,15 +167,33 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
   const std::size_t capacity = j_.size();
   pairs.j.resize(capacity);
   pairs.w.resize(capacity);
-  pairs.grad.resize(capacity);
+  pairs.grad_factor.resize(capacity);
   pairs.dx.resize(capacity);
-  const Real* x = position.data();
+  // raw pointers copied into the loop body: the stores into the pair arrays then cannot alias
+  // the candidate list or the closure for the compiler, and the addresses stay in registers
+  const Real* const x_all = position.data();
+  const std::int32_t* const offset_all = offset_.data();
+  const std::int32_t* const candidates_all = j_.data();
+  const char* const active_all = active.data();
+  std::int32_t* const pair_j_all = pairs.j.data();
+  Real* const pair_w_all = pairs.w.data();
+  Real* const pair_grad_all = pairs.grad_factor.data();
+  Vec<D>* const pair_dx_all = pairs.dx.data();
+  std::int32_t* const last_all = pairs.last.data();
   for_each_particle(0, n, [&](std::ptrdiff_t i) {
-    std::int32_t p = offset_[i];
-    if (active[i]) {
+    const Real* __restrict__ x = x_all;
+    const std::int32_t* __restrict__ candidates = candidates_all;
+    std::int32_t* __restrict__ pair_j = pair_j_all;
+    Real* __restrict__ pair_w = pair_w_all;
+    Real* __restrict__ pair_grad = pair_grad_all;
+    Vec<D>* __restrict__ pair_dx = pair_dx_all;
+    const Kernel kern = kernel;
+    std::int32_t p = offset_all[i];
+    if (active_all[i]) {
       const Real* xi = x + D * i;
-      for (std::int32_t c = offset_[i]; c < offset_[i + 1]; ++c) {
-        const std::int32_t j = j_[c];
+      const std::int32_t end = offset_all[i + 1];
+      for (std::int32_t c = p; c < end; ++c) {
+        const std::int32_t j = candidates[c];
         const Real* xj = x + D * j;
         Vec<D> e;
         Real r2 = 0.0;
@@ -183,16 +201,15 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
           e[d] = xi[d] - xj[d];
           r2 += e[d] * e[d];
         }
-        if (!(r2 < support2)) continue;
-        const Real r = std::sqrt(r2);
-        pairs.j[p] = j;
-        pairs.w[p] = kernel.value(r);
-        pairs.grad[p] = kernel.gradient_factor(r) * e;
-        pairs.dx[p] = e;
-        ++p;
+        // written for every candidate, kept (p advanced) only inside the support: no branch
+        // to mispredict; a rejected candidate's slot is overwritten by the next one (p <= c)
+        pair_j[p] = j;
+        kern.value_and_gradient_factor(std::sqrt(r2), pair_w[p], pair_grad[p]);
+        pair_dx[p] = e;
+        p += (r2 < support2) ? 1 : 0;
       }
     }
-    pairs.last[i] = p;
+    last_all[i] = p;
   });
   std::size_t total = 0;
   for (std::ptrdiff_t i = 0; i < n; ++i) total += pairs.last[i] - offset_[i];

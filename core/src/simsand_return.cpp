@@ -86,10 +86,17 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
     const Real j22 = -3.0 * G - r.m_peak * p * dchi;
     const Real det = j11 * j22 - j12 * j21;
     if (!(std::abs(det) > 0.0)) return false;
-    p += (j12 * r2 - j22 * r1) / det;
-    dl += (j21 * r1 - j11 * r2) / det;
-    if (!(dl >= 0.0) || !(q_trial - 3.0 * G * dl >= 0.0)) return false;
-    if (p <= p_.tension_cutoff) {  // the return heads into tension: the apex
+    const Real step_p = (j12 * r2 - j22 * r1) / det, step_dl = (j21 * r1 - j11 * r2) / det;
+    // A full step past the hydrostatic axis (q < 0: the end of the radial path; near the free
+    // surface, where H p' is small against q_trial) is damped to half the way to the axis;
+    // the equations solved, and so the solution, are the same.
+    const Real dl_axis = q_trial / (3.0 * G);
+    const Real length = (dl + step_dl > dl_axis) ? 0.5 * (dl_axis - dl) / step_dl : 1.0;
+    p += length * step_p;
+    dl += length * step_dl;
+    if (!(dl >= 0.0)) return false;
+    if (p <= p_.tension_cutoff) {  // the return heads into tension: the apex, as the cutting
+                                   // plane of physics.md 1.3 does
       to_apex();
       return true;
     }

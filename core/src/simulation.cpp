@@ -195,7 +195,7 @@ void Simulation<D>::compute_corrections() {
       MatD<D> M = MatD<D>::Zero();
       for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
         const std::int32_t j = pairs_.j[k];
-        M -= (p_.mass[j] / p_.density[j]) * pairs_.grad[k] * pairs_.dx[k].transpose();
+        M -= (p_.mass[j] / p_.density[j]) * pairs_.grad(k) * pairs_.dx[k].transpose();
       }
       // The correction is applied only where the support is resolved in every direction: the
       // smallest singular value of M at least numerics.correction_floor (M = I in the interior;
@@ -261,7 +261,7 @@ void Simulation<D>::force_loop() {
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
-      const Vec<D>& grad = pairs_.grad[k];
+      const Vec<D> grad = pairs_.grad(k);
       const Vec<D>& dx = pairs_.dx[k];
       const Real rho_j = p_.density[j];
       MatD<D> term = si + scaled(j);
@@ -335,7 +335,7 @@ void Simulation<D>::compute_velocity_gradient(RowBlock<D * D>& L) {
     MatD<D> raw = MatD<D>::Zero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
-      raw += (p_.mass[j] / p_.density[j]) * (p_.v(j) - vi) * pairs_.grad[k].transpose();
+      raw += (p_.mass[j] / p_.density[j]) * (p_.v(j) - vi) * pairs_.grad(k).transpose();
     }
     if (correct) raw = raw * Eigen::Map<const RowMat>(correction_.data() + D * D * i).transpose();
     Eigen::Map<RowMat>(L.data() + D * D * i) = raw;

@@ -8,7 +8,7 @@
 //     alpha_2 = 10 / (7 pi h^2),  alpha_3 = 1 / (pi h^3).
 //
 // Each kernel is a small value type with value(r), derivative(r) = dW/dr and gradient_factor(r)
-// = dW/dr / r; the gradient with respect to x_i of W(|x_i - x_j|) is gradient_factor(r)
+// = dW/dr / r (and both of the first and the last from one evaluation); the gradient with respect to x_i of W(|x_i - x_j|) is gradient_factor(r)
 // (x_i - x_j). The kernel type is a template parameter of the pair computation, so the hot loop
 // never asks which kernel the scene chose.
 #pragma once
@@ -56,6 +56,15 @@ struct WendlandC2 {
     const Real a = 1.0 - 0.5 * q;
     return -5.0 * norm * a * a * a * inv_h * inv_h;
   }
+  /// value(r) and gradient_factor(r) in one evaluation, for r < 2h only: no branch, so that the
+  /// pair filter can evaluate every candidate and keep those inside the support
+  void value_and_gradient_factor(Real r, Real& w, Real& factor) const {
+    const Real q = r * inv_h;
+    const Real a = 1.0 - 0.5 * q;
+    const Real a2 = a * a;
+    w = norm * a2 * a2 * (2.0 * q + 1.0);
+    factor = -5.0 * norm * a * a * a * inv_h * inv_h;
+  }
 };
 
 template <int D>
@@ -86,6 +95,10 @@ struct CubicSpline {
     if (q < 1.0) return norm * (-3.0 + 2.25 * q) * inv_h * inv_h;
     const Real b = 2.0 - q;
     return -norm * 0.75 * b * b * inv_h / r;
+  }
+  void value_and_gradient_factor(Real r, Real& w, Real& factor) const {  // r < 2h
+    w = value(r);
+    factor = gradient_factor(r);
   }
 };
 

@@ -31,12 +31,14 @@ struct PairList {
   std::vector<std::int32_t> last;    ///< size n_total: one past the last pair of i
   std::vector<std::int32_t> j;
   std::vector<Real> w;               ///< W(|x_i - x_j|)
-  std::vector<Vec<D>> grad;          ///< grad_i W_ij = W'(r) (x_i - x_j) / r
+  std::vector<Real> grad_factor;     ///< W'(r) / r: grad_i W_ij = grad_factor (x_i - x_j)
   std::vector<Vec<D>> dx;            ///< x_i - x_j
   std::size_t count = 0;             ///< number of pairs
   std::int32_t begin(std::ptrdiff_t i) const { return first[i]; }
   std::int32_t end(std::ptrdiff_t i) const { return last[i]; }
   std::size_t size() const { return count; }
+  /// grad_i W_ij, formed where it is used (a scalar stored per pair, not a vector)
+  Vec<D> grad(std::int32_t k) const { return grad_factor[k] * dx[k]; }
 };
 
 template <int D>
