@@ -186,37 +186,9 @@ void Simulation<D>::compute_artificial_stress() {
 }
 
 template <int D>
-void Simulation<D>::compute_corrections() {
-  correction_.resize(p_.n_total, D * D);
-  const Real floor2 = spec_.numerics.correction_floor * spec_.numerics.correction_floor;
-  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
-    MatD<D> C = MatD<D>::Identity();
-    if (active_[i] && i < p_.n_soil) {
-      MatD<D> M = MatD<D>::Zero();
-      for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
-        const std::int32_t j = pairs_.j[k];
-        M -= (p_.mass[j] / p_.density[j]) * pairs_.grad(k) * pairs_.dx[k].transpose();
-      }
-      // The correction is applied only where the support is resolved in every direction: the
-      // smallest singular value of M at least numerics.correction_floor (M = I in the interior;
-      // 0.50 normal to a flat free surface and 0.25 at a right-angled corner, Wendland C2 at
-      // h/dx = 1.5). Elsewhere (spray, a thin front, a line of particles) M^-1 amplifies the
-      // velocity gradient by up to 1 / sigma_min while the momentum equation keeps the plain
-      // gradient: the two are no longer energy-dual and the flow gains energy (ejected front
-      // particles, README "Numerical stability").
-      Eigen::SelfAdjointEigenSolver<MatD<D>> eig;
-      eig.computeDirect(M.transpose() * M, Eigen::EigenvaluesOnly);
-      if (eig.eigenvalues()[0] >= floor2) C = M.inverse();
-    }
-    Eigen::Map<Eigen::Matrix<Real, D, D, Eigen::RowMajor>>(correction_.data() + D * D * i) = C;
-  });
-}
-
-template <int D>
 void Simulation<D>::compute_forces() {
-  const bool as = spec_.numerics.artificial_stress, corr = spec_.numerics.gradient_correction;
+  const bool as = spec_.numerics.artificial_stress;
   if (as) compute_artificial_stress();
-  if (corr) compute_corrections();  // used by the velocity gradient of this step
   // The corrected gradient enters the velocity gradient only. Used in the momentum equation too
   // (symmetrised, (C_i + C_j)/2), it conserves momentum and is consistent in the interior, but
   // it made free-surface particles unstable in the geostatic column (stress checkerboard of
@@ -328,16 +300,40 @@ void Simulation<D>::force_loop() {
 template <int D>
 void Simulation<D>::compute_velocity_gradient(RowBlock<D * D>& L) {
   L.setZero(p_.n_soil, D * D);
-  const bool correct = spec_.numerics.gradient_correction;
+  if (spec_.numerics.gradient_correction) velocity_gradient_loop<true>(L);
+  else velocity_gradient_loop<false>(L);
+}
+
+template <int D>
+template <bool Corrected>
+void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
   using RowMat = Eigen::Matrix<Real, D, D, Eigen::RowMajor>;
+  const Real floor2 = spec_.numerics.correction_floor * spec_.numerics.correction_floor;
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
-    MatD<D> raw = MatD<D>::Zero();
+    MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
-      raw += (p_.mass[j] / p_.density[j]) * (p_.v(j) - vi) * pairs_.grad(k).transpose();
+      const Real volume = p_.mass[j] / p_.density[j];
+      const Vec<D> grad = pairs_.grad(k);
+      raw += volume * (p_.v(j) - vi) * grad.transpose();
+      if constexpr (Corrected) M -= volume * grad * pairs_.dx[k].transpose();
     }
-    if (correct) raw = raw * Eigen::Map<const RowMat>(correction_.data() + D * D * i).transpose();
+    if constexpr (Corrected) {
+      // Bonet & Lok (1999) correction C_i = M_i^-1, in the same pass over the pairs, applied
+      // only where the support is resolved in every direction: the smallest singular value of
+      // M at least numerics.correction_floor (M = I in the interior; 0.50 normal to a flat free
+      // surface and 0.25 at a right-angled corner, Wendland C2 at h/dx = 1.5). Elsewhere (spray,
+      // a thin front, a line of particles) M^-1 amplifies the velocity gradient by up to
+      // 1 / sigma_min while the momentum equation keeps the plain gradient: the two are no
+      // longer energy-dual and the flow gains energy (ejected front particles, README
+      // "Numerical stability").
+      if (active_[i]) {
+        Eigen::SelfAdjointEigenSolver<MatD<D>> eig;
+        eig.computeDirect(M.transpose() * M, Eigen::EigenvaluesOnly);
+        if (eig.eigenvalues()[0] >= floor2) raw = raw * M.inverse().transpose();
+      }
+    }
     Eigen::Map<RowMat>(L.data() + D * D * i) = raw;
   });
 }
@@ -587,7 +583,6 @@ RowBlock<D * D> Simulation<D>::velocity_gradient() {
   update_walls_activity();
   build_neighbours(false);
   fill_walls(false);
-  if (spec_.numerics.gradient_correction) compute_corrections();
   RowBlock<D * D> L;
   compute_velocity_gradient(L);
   return L;

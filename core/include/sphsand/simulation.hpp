@@ -124,8 +124,9 @@ class Simulation {
   template <ArtificialStress Form>
   void force_loop();
   void compute_artificial_stress();
-  void compute_corrections();
   void compute_velocity_gradient(RowBlock<D * D>& L);
+  template <bool Corrected>
+  void velocity_gradient_loop(RowBlock<D * D>& L);  ///< with the Bonet-Lok correction or not
   void update_density_and_stress(const RowBlock<D * D>& L);
   void drift();
   void check_guards() const;
@@ -142,7 +143,6 @@ class Simulation {
   RowBlock<D * D> artificial_;         ///< R_i, D x D (only when enabled)
   RowBlock<D * D> stress_over_rho2_;   ///< sigma_i / rho_i^2, D x D, for the force loop
   RowBlock<D * D> grad_v_;
-  RowBlock<D * D> correction_;         ///< C_i = M_i^{-1} (Bonet & Lok), row-major, when enabled
   Column contact_loss_;                ///< per particle, this step (drift)
   Column power_stress_, power_viscous_, power_friction_, power_damping_, power_wall_;
   Real h_ = 0, w_dx_ = 0;
