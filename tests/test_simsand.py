@@ -164,3 +164,51 @@ def test_random_increments_from_random_admissible_states(toyoura, rng):
         assert out["p"] >= -1e-9
         assert 0.3 <= state[0] <= 1.6
     assert bad == 0
+
+
+def test_return_solves_the_backward_euler_equations(toyoura, rng):
+    """One sub-step from admissible states, loaded plastically: the returned stress is the
+    backward-Euler point of simsand.hpp's header: the deviator is the trial deviator scaled by
+    q/q_trial, q = q_trial - 3G dlambda, p' = p'_trial - dlambda K A_d (M_pt - q/p') with M_pt
+    at the returned stress, and f = 0; K, G are those of the start state, dlambda the increment
+    of eps_d."""
+    unit = np.array([1.0, 1, 1, 0, 0, 0])
+    dilatancy = 0.7  # A_d of Toyoura sand (Yin et al. 2018, Table 2)
+
+    def dev(v):
+        return v - v[:3].mean() * unit
+
+    def von_mises(v):
+        s = dev(v)
+        return np.sqrt(1.5 * (np.sum(s[:3] ** 2) + 2 * np.sum(s[3:] ** 2)))
+
+    checked = 0
+    for _ in range(6000):
+        e, eps_d = rng.uniform(0.65, 1.1), rng.uniform(1e-4, 0.1)
+        sig = random_stress(rng, p_lo=1e3, p_hi=300e3)
+        start = toyoura.simsand_evaluate(sig, e, eps_d)
+        if start["f"] > 0:
+            sig = start["p"] * unit + dev(sig) * (0.999 * start["hardening"] * start["p"] / start["q"])
+            start = toyoura.simsand_evaluate(sig, e, eps_d)
+        de = rng.uniform(-1e-4, 1e-4, size=6)  # one sub-step (max_substep_strain = 1e-4)
+        stress, state = toyoura.update(-sig, de, [e, eps_d, 0.0, 0.0])
+        out = -np.asarray(stress)
+        dlambda = state[1] - eps_d
+        p_out = out[:3].mean()
+        if dlambda <= 0 or p_out <= 0:  # elastic, or the apex
+            continue
+        K, G = start["bulk"], start["shear"]
+        deps = -de
+        p_trial = start["p"] + K * deps[:3].sum()
+        s_trial = dev(sig) + 2 * G * dev(deps)
+        q_trial = von_mises(s_trial)
+        q_out = von_mises(out)
+        scale = max(p_out, 100.0)
+        assert np.allclose(dev(out), s_trial * (q_out / q_trial), rtol=0, atol=1e-8 * scale)
+        assert q_out == pytest.approx(q_trial - 3 * G * dlambda, abs=1e-8 * scale)
+        end = toyoura.simsand_evaluate(out, state[0], state[1])
+        expected_p = p_trial - dlambda * K * dilatancy * (end["m_pt"] - q_out / scale)
+        assert p_out == pytest.approx(expected_p, abs=1e-8 * scale)
+        assert abs(end["f"]) <= 1e-8 * scale
+        checked += 1
+    assert checked > 1000
