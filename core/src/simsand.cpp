@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sphsand/tensor.hpp"
+#include "simsand_strength.hpp"
 
 namespace sphsand {
 
@@ -41,26 +42,6 @@ Simsand::Simsand(const SimsandParams& p) : p_(p) {
   shear_over_bulk_ = 3.0 * (1.0 - 2.0 * p.poisson_ratio) / (2.0 * (1.0 + p.poisson_ratio));
 }
 
-Simsand::Strength Simsand::strength(Real tan_phi, Real s3) const {
-  // four divisions and three square roots (the return mapping calls this 2-3 times an iteration)
-  const Real T = tan_phi;
-  const Real cos_phi = 1.0 / std::sqrt(1.0 + T * T);
-  const Real s = T * cos_phi;                        // sin(phi)
-  const Real ds_dT = cos_phi * cos_phi * cos_phi;    // d sin(phi) / d tan(phi)
-  const Real inv_minus = 1.0 / (3.0 - s), inv_plus = 1.0 / (3.0 + s);
-  const Real m0 = 6.0 * s * inv_minus;
-  const Real dm0_ds = 18.0 * inv_minus * inv_minus;
-  const Real c = (3.0 - s) * inv_plus;
-  const Real dc_ds = -6.0 * inv_plus * inv_plus;
-  const Real c3 = c * c * c, c4 = c3 * c;
-  const Real inv_B = 1.0 / (1.0 - s3 + c4 * (1.0 + s3));
-  const Real g = std::sqrt(std::sqrt(2.0 * c4 * inv_B));
-  const Real dg_dc = g * ((3.0 + s) * inv_minus - c3 * (1.0 + s3) * inv_B);  // 1/c = (3+s)/(3-s)
-  const Real dg_ds3 = 0.25 * g * (1.0 - c4) * inv_B;
-  const Real dm_ds = dm0_ds * g + m0 * dg_dc * dc_ds;
-  return {m0 * g, dm_ds * ds_dT, m0 * dg_ds3};
-}
-
 Simsand::Moduli Simsand::moduli(Real p, Real e) const {
   const Real pe = std::max(p, p_.min_pressure);
   const Real pr = pe * inv_atmospheric_;
@@ -92,7 +73,7 @@ Simsand::Full Simsand::yield_state(const Voigt6& sig, Real e, Real eps_d) const 
   const Real tan_p = std::exp(p_.interlocking_peak * out.log_ratio) * tan_mu_;
   const Real dec_dp = (r.p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / pe : 0.0;
   const Real dtan_dp = p_.interlocking_peak * tan_p / r.e_c * dec_dp;
-  const Strength mp = strength(tan_p, r.s3);
+  const LodeStrength mp = lode_scaled_strength(tan_p, r.s3);
   r.m_peak = mp.m;
   out.dm_dp = mp.dm_dtan * dtan_dp;
   out.dm_ds3 = mp.dm_ds3;
@@ -124,7 +105,7 @@ void Simsand::add_gradient(Full& full) const {
 void Simsand::add_flow(Full& full) const {
   SimsandPoint& r = full.point;
   const Real tan_pt = std::exp(-p_.interlocking_pt * full.log_ratio) * tan_mu_;
-  r.m_pt = strength(tan_pt, r.s3).m;
+  r.m_pt = lode_scaled_strength(tan_pt, r.s3).m;
   full.flow = p_.dilatancy_constant * (r.m_pt - r.eta) * identity_voigt() / 3.0;
   if (r.q > 1e-12 * full.pe) full.flow += 1.5 * full.deviator / r.q;
 }

@@ -6,10 +6,11 @@
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_strength.hpp"
 
 namespace sphsand {
 
-Simsand::Radial Simsand::radial(Real p, Real e, Real s3) const {
+Simsand::Radial Simsand::radial(Real p, Real e, Real s3, bool with_pt) const {
   Radial r{};
   r.pe = std::max(p, p_.min_pressure);
   const Real pr_xi = std::exp(p_.csl_xi * std::log(r.pe * inv_atmospheric_));
@@ -18,15 +19,16 @@ Simsand::Radial Simsand::radial(Real p, Real e, Real s3) const {
   // d ln(e_c / e) / dp' (zero below the stiffness floor, where e_c is evaluated at p_min)
   r.dlog_dp = (p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / (r.pe * e_c) : 0.0;
   const Real tan_p = std::exp(p_.interlocking_peak * r.log_ratio) * tan_mu_;
-  const Strength peak = strength(tan_p, s3);
+  const LodeStrength peak = lode_scaled_strength(tan_p, s3);
   r.m_peak = peak.m;
   r.dm_peak_dp = peak.dm_dtan * p_.interlocking_peak * tan_p * r.dlog_dp;
+  if (with_pt) add_phase_transformation(r, s3);  // independent of M_p: the two overlap
   return r;
 }
 
-void Simsand::add_phase_transformation(Radial& r, Real s3) const {
+inline void Simsand::add_phase_transformation(Radial& r, Real s3) const {
   const Real tan_pt = std::exp(-p_.interlocking_pt * r.log_ratio) * tan_mu_;
-  const Strength pt = strength(tan_pt, s3);
+  const LodeStrength pt = lode_scaled_strength(tan_pt, s3);
   r.m_pt = pt.m;
   r.dm_pt_dp = -pt.dm_dtan * p_.interlocking_pt * tan_pt * r.dlog_dp;
 }
@@ -59,7 +61,7 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
   // return) and R2 = f = q - H p' = 0, with q = q_trial - 3G dlambda, from the trial state.
   Real p = p_trial, dl = 0.0;
   for (int it = 0; it < p_.max_iterations; ++it) {
-    Radial r = radial(p, e, s3);
+    Radial r = radial(p, e, s3, it > 0);
     const Real q = q_trial - 3.0 * G * dl;
     const Real kappa = eps_d + dl, k = kp + kappa;
     const Real chi = kappa / k, dchi = kp / (k * k);
@@ -70,8 +72,8 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
         sig = s_trial + p_trial * I;
         return true;
       }
+      add_phase_transformation(r, s3);
     }
-    add_phase_transformation(r, s3);
     const Real eta = q / r.pe;
     const Real r1 = p - p_trial + dl * KA * (r.m_pt - eta);
     if (std::abs(r2) <= tol_f && std::abs(r1) <= 1e-10 * r.pe) {

@@ -85,7 +85,6 @@ class Simsand final : public ModelBase<Simsand> {
   const SimsandParams& params() const { return p_; }
 
  private:
-  struct Strength { Real m, dm_dtan, dm_ds3; };  ///< M(tan phi, S3) and its derivatives
   /// One state, evaluated in stages that share the invariants and the pow/exp calls: the yield
   /// function first (all an elastic point needs), then df/dsigma' and dg/dsigma' on demand.
   struct Full {
@@ -102,12 +101,11 @@ class Simsand final : public ModelBase<Simsand> {
   Full yield_state(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
   void add_gradient(Full& full) const;
   void add_flow(Full& full) const;
-  Strength strength(Real tan_phi, Real s3) const;
   /// M_p, M_pt and their p'-derivatives at (p', e) for a fixed Lode S3: all the return needs.
-  /// radial() gives M_p (all the yield test of an elastic point needs), then
-  /// add_phase_transformation() M_pt.
+  /// radial() gives M_p (all the yield test of an elastic point needs) and M_pt with_pt;
+  /// add_phase_transformation() adds M_pt later.
   struct Radial { Real pe, log_ratio, dlog_dp, m_peak, dm_peak_dp, m_pt, dm_pt_dp; };
-  Radial radial(Real p, Real void_ratio, Real s3) const;
+  Radial radial(Real p, Real void_ratio, Real s3, bool with_pt) const;
   void add_phase_transformation(Radial& r, Real s3) const;
   /// K and G at max(p', p_min) alone (the elastic predictor and the wave speed need no strength).
   struct Moduli { Real bulk, shear; };
