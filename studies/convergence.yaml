@@ -20,11 +20,13 @@ variants:
   - {name: dx1.25, spacing: 0.00125, aspect_ratio: [1.5]}
   - {name: dx5_cfl0.4, description: "twice the default CFL factor 0.2", numerics: {cfl: 0.4}}
   - {name: dx5_cfl0.8, numerics: {cfl: 0.8}}
-  - {name: dx5_cubic, description: "cubic B-spline instead of Wendland C2", numerics: {kernel: cubic_spline}}
-  - {name: dx5_hdx1.3, description: "smaller support: fewer neighbours", numerics: {h_over_dx: 1.3}}
-  - {name: dx5_hdx2.0, numerics: {h_over_dx: 2.0}}
-  - {name: dx5_plain, description: "no Bonet-Lok gradient correction", numerics: {gradient_correction: false}}
-  - {name: dx5_nosort, description: "no re-sorting of particles by cell", numerics: {sort_interval: 0}}
+  # the kernel, support and gradient levers on the a = 1.5 column (the CFL factor, which sets
+  # the number of steps, on both)
+  - {name: dx5_cubic, description: "cubic B-spline instead of Wendland C2", numerics: {kernel: cubic_spline}, aspect_ratio: [1.5]}
+  - {name: dx5_hdx1.3, description: "smaller support: fewer neighbours", numerics: {h_over_dx: 1.3}, aspect_ratio: [1.5]}
+  - {name: dx5_hdx2.0, numerics: {h_over_dx: 2.0}, aspect_ratio: [1.5]}
+  - {name: dx5_plain, description: "no Bonet-Lok gradient correction", numerics: {gradient_correction: false}, aspect_ratio: [1.5]}
+  - {name: dx5_nosort, description: "no re-sorting of particles by cell", numerics: {sort_interval: 0}, aspect_ratio: [1.5]}
   # round-off ensemble: the re-sort interval changes only the storage order of the particles,
   # hence the order of every sum (round-off), not the scheme: the spread of these runs is the
   # reproducibility of a final runout at that spacing
