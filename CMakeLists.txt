@@ -23,6 +23,7 @@ add_library(sphsand_core STATIC
   core/src/simulation.cpp
   core/src/simsand.cpp
   core/src/simsand_return.cpp
+  core/src/simsand_cutting_plane.cpp
   core/src/element_driver.cpp)
 target_include_directories(sphsand_core PUBLIC core/include)
 target_link_libraries(sphsand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

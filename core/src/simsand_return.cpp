@@ -35,6 +35,14 @@ inline void Simsand::add_phase_transformation(Radial& r, Real s3) const {
 
 bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
   const Voigt6 I = identity_voigt();
+  const Voigt6 sig_start = sig;
+  const Real e_start = e, eps_d_start = eps_d;
+  auto fallback = [&]() {  // the cutting plane takes the sub-step from its start
+    sig = sig_start;
+    e = e_start;
+    eps_d = eps_d_start;
+    return substep_cutting_plane(sig, deps, e, eps_d);
+  };
   const Real p_start = mean(sig);
   const Moduli el = moduli(p_start, e);  // explicit moduli: the state at the start of the step
   const Real K = el.bulk, G = el.shear;
@@ -59,8 +67,11 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
   const Real kp = p_.hardening_constant, KA = K * p_.dilatancy_constant;
   // Newton on R1 = p' - p'_trial + dlambda K A_d (M_pt - q/p') = 0 (the volumetric part of the
   // return) and R2 = f = q - H p' = 0, with q = q_trial - 3G dlambda, from the trial state.
+  // Quadratic convergence takes 2-4 iterations; a return that needs more or would cross the
+  // hydrostatic axis (q < 0) is handed to the cutting plane.
+  constexpr int kNewtonIterations = 12;
   Real p = p_trial, dl = 0.0;
-  for (int it = 0; it < p_.max_iterations; ++it) {
+  for (int it = 0; it < kNewtonIterations; ++it) {
     Radial r = radial(p, e, s3, it > 0);
     const Real q = q_trial - 3.0 * G * dl;
     const Real kappa = eps_d + dl, k = kp + kappa;
@@ -87,23 +98,16 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
     const Real j21 = -chi * (r.m_peak + p * r.dm_peak_dp);
     const Real j22 = -3.0 * G - r.m_peak * p * dchi;
     const Real det = j11 * j22 - j12 * j21;
-    if (!(std::abs(det) > 0.0)) return false;
-    const Real step_p = (j12 * r2 - j22 * r1) / det, step_dl = (j21 * r1 - j11 * r2) / det;
-    // A full step past the hydrostatic axis (q < 0: the end of the radial path; near the free
-    // surface, where H p' is small against q_trial) is damped to half the way to the axis;
-    // the equations solved, and so the solution, are the same.
-    const Real dl_axis = q_trial / (3.0 * G);
-    const Real length = (dl + step_dl > dl_axis) ? 0.5 * (dl_axis - dl) / step_dl : 1.0;
-    p += length * step_p;
-    dl += length * step_dl;
-    if (!(dl >= 0.0)) return false;
-    if (p <= p_.tension_cutoff) {  // the return heads into tension: the apex, as the cutting
-                                   // plane of physics.md 1.3 does
-      to_apex();
+    if (!(std::abs(det) > 0.0)) return fallback();
+    p += (j12 * r2 - j22 * r1) / det;
+    dl += (j21 * r1 - j11 * r2) / det;
+    if (p <= p_.tension_cutoff) {  // the return heads into tension: the apex (physics.md 1.4),
+      to_apex();                   // as the cutting plane of physics.md 1.3 does
       return true;
     }
+    if (!(dl >= 0.0) || !(q_trial - 3.0 * G * dl >= 0.0)) return fallback();
   }
-  return false;
+  return fallback();
 }
 
 void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const {

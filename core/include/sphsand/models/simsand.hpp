@@ -17,7 +17,10 @@
 // and the Lode angle keeps its trial value, so the return is a Newton solve on (p', dlambda)
 // alone with q = q_trial - 3G dlambda (physics.md 1.3's cutting plane, Ortiz & Simo 1986,
 // moves along the same path with the flow direction of each iterate; the Newton solve returns
-// to the backward-Euler point in 2-4 evaluations). Automatic sub-stepping when an increment is too
+// to the backward-Euler point in 2-4 evaluations). A Newton iterate in tension (p' <= p_t)
+// sends the point to the apex, as the cutting plane does; a return that would cross the
+// hydrostatic axis or does not converge in 12 iterations is taken by the cutting plane refined
+// to backward Euler (simsand_cutting_plane.cpp). Automatic sub-stepping when an increment is too
 // large or a return fails. Low-pressure safeguards (physics.md 1.4): stiffness from
 // max(p', p_min), tension cut-off to the apex p' = p_t, the yield test in the multiplied form
 // (no division by p'), the void ratio kept in [void_ratio_lower, void_ratio_upper].
@@ -112,6 +115,10 @@ class Simsand final : public ModelBase<Simsand> {
   Moduli moduli(Real p, Real void_ratio) const;
   /// One sub-step; returns false when the return did not converge (the caller sub-steps).
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
+  /// The same sub-step by the cutting plane refined to backward Euler (the fallback).
+  bool substep_cutting_plane(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
+  bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,
+                      Real G, Full start) const;
   SimsandParams p_;
   Real tan_mu_ = 0;
   Real inv_atmospheric_ = 0, shear_over_bulk_ = 0;
