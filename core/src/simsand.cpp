@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "sphsand/tensor.hpp"
-#include "simsand_strength.hpp"
 
 namespace sphsand {
 
@@ -63,20 +62,10 @@ Simsand::Full Simsand::yield_state(const Voigt6& sig, Real e, Real eps_d) const 
   r.s3 = 0.0;
   if (out.J2 > 1e-300)
     r.s3 = std::clamp(1.5 * std::sqrt(3.0) * out.J3 / (out.J2 * std::sqrt(out.J2)), -1.0, 1.0);
-  out.pe = std::max(r.p, p_.min_pressure);
-  const Real pe = out.pe;
-  r.eta = r.q / pe;
-  const Real log_pr = std::log(pe / p_.atmospheric_pressure);
-  const Real pr_xi = std::exp(p_.csl_xi * log_pr);
-  r.e_c = p_.void_ratio_ref - p_.csl_lambda * pr_xi;
-  out.log_ratio = std::log(r.e_c / e);
-  const Real tan_p = std::exp(p_.interlocking_peak * out.log_ratio) * tan_mu_;
-  const Real dec_dp = (r.p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / pe : 0.0;
-  const Real dtan_dp = p_.interlocking_peak * tan_p / r.e_c * dec_dp;
-  const LodeStrength mp = lode_scaled_strength(tan_p, r.s3);
-  r.m_peak = mp.m;
-  out.dm_dp = mp.dm_dtan * dtan_dp;
-  out.dm_ds3 = mp.dm_ds3;
+  out.strengths = radial(r.p, e, r.s3, false);
+  r.eta = r.q / out.strengths.pe;
+  r.e_c = out.strengths.e_c;
+  r.m_peak = out.strengths.m_peak;
   const Real k = p_.hardening_constant + eps_d;
   out.chi = eps_d / k;
   r.hardening = r.m_peak * out.chi;
@@ -89,25 +78,26 @@ void Simsand::add_gradient(Full& full) const {
   const SimsandPoint& r = full.point;
   const Voigt6 I = identity_voigt();
   const Voigt6& s = full.deviator;
-  full.gradient = -full.chi * r.m_peak * I / 3.0 - r.p * full.chi * full.dm_dp * I / 3.0;
-  if (r.q > 1e-12 * full.pe) {
+  const Radial& m = full.strengths;
+  full.gradient = -full.chi * r.m_peak * I / 3.0 - r.p * full.chi * m.dm_peak_dp * I / 3.0;
+  if (r.q > 1e-12 * m.pe) {
     full.gradient += 1.5 * s / r.q;
     if (std::abs(r.s3) < 1.0) {
       const Mat3 sm = to_matrix(s);
       const Voigt6 t = deviator(to_voigt(sm * sm));
       const Real j2_15 = full.J2 * std::sqrt(full.J2);
       const Voigt6 ds3 = 1.5 * std::sqrt(3.0) * (t / j2_15 - 1.5 * full.J3 / (j2_15 * full.J2) * s);
-      full.gradient -= r.p * full.chi * full.dm_ds3 * ds3;
+      full.gradient -= r.p * full.chi * m.dm_peak_ds3 * ds3;
     }
   }
 }
 
 void Simsand::add_flow(Full& full) const {
   SimsandPoint& r = full.point;
-  const Real tan_pt = std::exp(-p_.interlocking_pt * full.log_ratio) * tan_mu_;
-  r.m_pt = lode_scaled_strength(tan_pt, r.s3).m;
+  add_phase_transformation(full.strengths, r.s3);
+  r.m_pt = full.strengths.m_pt;
   full.flow = p_.dilatancy_constant * (r.m_pt - r.eta) * identity_voigt() / 3.0;
-  if (r.q > 1e-12 * full.pe) full.flow += 1.5 * full.deviator / r.q;
+  if (r.q > 1e-12 * full.strengths.pe) full.flow += 1.5 * full.deviator / r.q;
 }
 
 SimsandPoint Simsand::evaluate(const Voigt6& sig, Real e, Real eps_d) const {

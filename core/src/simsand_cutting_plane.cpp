@@ -3,7 +3,7 @@
 // backward-Euler point by a fixed point on the flow direction with a scalar Newton solve for
 // dlambda. Slower (about 7 yield evaluations a plastic point, each with the stress invariants),
 // but it takes the points where the Newton solve on (p', dlambda) does not converge cleanly:
-// returns that end near the hydrostatic axis or head into tension at the free surface.
+// returns whose Newton step would cross the hydrostatic axis, or that need over 12 iterations.
 #include <algorithm>
 #include <cmath>
 

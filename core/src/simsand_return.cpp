@@ -15,6 +15,7 @@ Simsand::Radial Simsand::radial(Real p, Real e, Real s3, bool with_pt) const {
   r.pe = std::max(p, p_.min_pressure);
   const Real pr_xi = std::exp(p_.csl_xi * std::log(r.pe * inv_atmospheric_));
   const Real e_c = p_.void_ratio_ref - p_.csl_lambda * pr_xi;
+  r.e_c = e_c;
   r.log_ratio = std::log(e_c / e);
   // d ln(e_c / e) / dp' (zero below the stiffness floor, where e_c is evaluated at p_min)
   r.dlog_dp = (p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / (r.pe * e_c) : 0.0;
@@ -22,11 +23,12 @@ Simsand::Radial Simsand::radial(Real p, Real e, Real s3, bool with_pt) const {
   const LodeStrength peak = lode_scaled_strength(tan_p, s3);
   r.m_peak = peak.m;
   r.dm_peak_dp = peak.dm_dtan * p_.interlocking_peak * tan_p * r.dlog_dp;
+  r.dm_peak_ds3 = peak.dm_ds3;
   if (with_pt) add_phase_transformation(r, s3);  // independent of M_p: the two overlap
   return r;
 }
 
-inline void Simsand::add_phase_transformation(Radial& r, Real s3) const {
+void Simsand::add_phase_transformation(Radial& r, Real s3) const {
   const Real tan_pt = std::exp(-p_.interlocking_pt * r.log_ratio) * tan_mu_;
   const LodeStrength pt = lode_scaled_strength(tan_pt, s3);
   r.m_pt = pt.m;

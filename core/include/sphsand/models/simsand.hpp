@@ -88,15 +88,23 @@ class Simsand final : public ModelBase<Simsand> {
   const SimsandParams& params() const { return p_; }
 
  private:
+  /// M_p, M_pt and their derivatives at (p', e) for a given Lode S3: all the Newton return
+  /// needs, and the scalar part of yield_state(). radial() gives M_p (all the yield test of an
+  /// elastic point needs) and M_pt with_pt; add_phase_transformation() adds M_pt later.
+  struct Radial {
+    Real pe, e_c, log_ratio, dlog_dp;  ///< max(p', p_min), e_c, ln(e_c / e) and its p'-derivative
+    Real m_peak, dm_peak_dp, dm_peak_ds3, m_pt, dm_pt_dp;
+  };
+  Radial radial(Real p, Real void_ratio, Real s3, bool with_pt) const;
+  void add_phase_transformation(Radial& r, Real s3) const;
   /// One state, evaluated in stages that share the invariants and the pow/exp calls: the yield
   /// function first (all an elastic point needs), then df/dsigma' and dg/dsigma' on demand.
   struct Full {
     SimsandPoint point;                ///< bulk, shear only from evaluate(); m_pt from add_flow
     Voigt6 deviator = Voigt6::Zero();  ///< s
-    Real J2 = 0, J3 = 0, pe = 0;       ///< invariants of s; max(p', p_min)
-    Real log_ratio = 0;                ///< ln(e_c / e)
+    Real J2 = 0, J3 = 0;               ///< invariants of s
+    Radial strengths{};                ///< M_p (and M_pt after add_flow) at this state
     Real chi = 0;                      ///< eps_d / (k_p + eps_d)
-    Real dm_dp = 0, dm_ds3 = 0;        ///< derivatives of the Lode-scaled M_p
     Voigt6 gradient = Voigt6::Zero();  ///< df/dsigma' (add_gradient)
     Voigt6 flow = Voigt6::Zero();      ///< dg/dsigma' (add_flow)
     Real hardening_modulus = 0;        ///< dH/d eps_d
@@ -104,12 +112,6 @@ class Simsand final : public ModelBase<Simsand> {
   Full yield_state(const Voigt6& sigma_eff, Real void_ratio, Real eps_d) const;
   void add_gradient(Full& full) const;
   void add_flow(Full& full) const;
-  /// M_p, M_pt and their p'-derivatives at (p', e) for a fixed Lode S3: all the return needs.
-  /// radial() gives M_p (all the yield test of an elastic point needs) and M_pt with_pt;
-  /// add_phase_transformation() adds M_pt later.
-  struct Radial { Real pe, log_ratio, dlog_dp, m_peak, dm_peak_dp, m_pt, dm_pt_dp; };
-  Radial radial(Real p, Real void_ratio, Real s3, bool with_pt) const;
-  void add_phase_transformation(Radial& r, Real s3) const;
   /// K and G at max(p', p_min) alone (the elastic predictor and the wave speed need no strength).
   struct Moduli { Real bulk, shear; };
   Moduli moduli(Real p, Real void_ratio) const;
