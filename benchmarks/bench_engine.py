@@ -36,6 +36,7 @@ def column_scene(model: str, n_target: int) -> dict:
 
 
 PHASES = ("neighbours", "velocity_gradient", "stress_update", "forces", "integration")
+SUB_PHASES = ("neighbour_rebuild",)  # part of "neighbours": re-sort, cell grid, candidate list
 
 
 def measure(scene: dict, threads: int, steps: int, repeats: int) -> dict:
@@ -56,7 +57,7 @@ def measure(scene: dict, threads: int, steps: int, repeats: int) -> dict:
         rates.append(sim.n_material * steps / elapsed)
         pair_rates.append(pairs / elapsed)
         pt = sim.engine.phase_times()
-        phases.append({k: pt[k] / elapsed for k in PHASES})
+        phases.append({k: pt[k] / elapsed for k in PHASES + SUB_PHASES})
     k_med = int(np.argsort(rates)[len(rates) // 2])
     return {"threads": threads, "particles": sim.n_material, "pairs": sim.engine.n_pairs,
             "spacing": scene["spacing"], "steps_per_repeat": steps, "repeats": repeats,
@@ -90,7 +91,7 @@ def main(argv=None) -> int:
              if not args.quick else [("simsand", 1_000)])
     results = []
     print(f"{'case':<24} {'N':>6} {'thr':>3} {'Mps/s':>7} {'Mpairs/s':>8}  "
-          + " ".join(f"{p[:10]:>10}" for p in PHASES))
+          + " ".join(f"{p[:10]:>10}" for p in PHASES) + f" {'(rebuild)':>10}")
     for model, n in cases:
         for threads in (1, 2):
             r = measure(column_scene(model, n), threads, args.steps, args.repeats)
@@ -98,10 +99,11 @@ def main(argv=None) -> int:
             results.append(r)
             ph = r["phase_fractions_of_median_repeat"]
             print(f"{r['case']:<24} {r['particles']:>6} {threads:>3} {r['particle_steps_per_s_median'] / 1e6:7.3f} "
-                  f"{r['pair_visits_per_s_median'] / 1e6:8.2f}  " + " ".join(f"{100 * ph[p]:9.1f}%" for p in PHASES),
+                  f"{r['pair_visits_per_s_median'] / 1e6:8.2f}  " + " ".join(f"{100 * ph[p]:9.1f}%" for p in PHASES + SUB_PHASES),
                   flush=True)
     print(f"Mps/s: 10^6 particle-steps per second, median of {args.repeats} repeats of {args.steps} steps; "
-          "Mpairs/s: 10^6 pair visits (pair-list entries per step) per second; phases: share of the wall time")
+          "Mpairs/s: 10^6 pair visits (pair-list entries per step) per second; phases: share of the wall time; "
+          "(rebuild): the part of neighbours spent re-sorting and rebuilding the candidate list")
     write_results("bench.json", {"results": results})
     return 0
 

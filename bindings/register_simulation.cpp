@@ -127,6 +127,7 @@ void register_dim(py::module_& m, const char* name) {
         const auto& t = s.phase_times();
         py::dict d;
         d["neighbours"] = t.neighbours;
+        d["neighbour_rebuild"] = t.neighbour_rebuild;
         d["forces"] = t.forces;
         d["velocity_gradient"] = t.velocity_gradient;
         d["stress_update"] = t.stress_update;

@@ -35,7 +35,7 @@ py::tuple neighbours(const RowBlock<D>& x, double radius, double skin, const Row
   grid.build(x, active, list.cell_size());
   list.rebuild(grid, x, active, x.rows());
   PairList<D> pairs;
-  list.filter_pairs(now, active, WendlandC2<D>(0.5 * radius), pairs);
+  list.filter_pairs(now, active, WendlandC2<D>(0.5 * radius), x.rows(), pairs);
   // compact (offset, j) in the order of the engine's list
   std::vector<std::int32_t> offset(x.rows() + 1, 0), j;
   for (std::ptrdiff_t i = 0; i < x.rows(); ++i) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 
 #include "sphsand/parallel.hpp"
 
@@ -156,7 +157,8 @@ void VerletList<D>::rebuild(const CellGrid<D>& grid, const RowBlock<D>& position
 template <int D>
 template <class Kernel>
 void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<char>& active,
-                                 const Kernel& kernel, PairList<D>& pairs) const {
+                                 const Kernel& kernel, std::ptrdiff_t values_from,
+                                 PairList<D>& pairs) const {
   if (!valid_) throw std::logic_error("pairs asked of an invalid neighbour list");
   const std::ptrdiff_t n = position.rows();
   if (std::abs(kernel.support() - support_) > 1e-12 * support_)
@@ -164,11 +166,11 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
   const Real support2 = support_ * support_;
   pairs.first = offset_;
   pairs.last.assign(n, 0);
+  pairs.values_from = values_from;
   const std::size_t capacity = j_.size();
   pairs.j.resize(capacity);
   pairs.w.resize(capacity);
   pairs.grad_factor.resize(capacity);
-  pairs.dx.resize(capacity);
   // raw pointers copied into the loop body: the stores into the pair arrays then cannot alias
   // the candidate list or the closure for the compiler, and the addresses stay in registers
   const Real* const x_all = position.data();
@@ -178,16 +180,16 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
   std::int32_t* const pair_j_all = pairs.j.data();
   Real* const pair_w_all = pairs.w.data();
   Real* const pair_grad_all = pairs.grad_factor.data();
-  Vec<D>* const pair_dx_all = pairs.dx.data();
   std::int32_t* const last_all = pairs.last.data();
-  for_each_particle(0, n, [&](std::ptrdiff_t i) {
+  // the pairs of row i in its candidate slots; with_values: W_ij stored as well
+  auto filter_row = [=](std::ptrdiff_t i, auto with_values) {
     const Real* __restrict__ x = x_all;
     const std::int32_t* __restrict__ candidates = candidates_all;
     std::int32_t* __restrict__ pair_j = pair_j_all;
     Real* __restrict__ pair_w = pair_w_all;
     Real* __restrict__ pair_grad = pair_grad_all;
-    Vec<D>* __restrict__ pair_dx = pair_dx_all;
     const Kernel kern = kernel;
+    const Real inside2 = support2;
     std::int32_t p = offset_all[i];
     if (active_all[i]) {
       const Real* xi = x + D * i;
@@ -195,21 +197,26 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
       for (std::int32_t c = p; c < end; ++c) {
         const std::int32_t j = candidates[c];
         const Real* xj = x + D * j;
-        Vec<D> e;
         Real r2 = 0.0;
         for (int d = 0; d < D; ++d) {
-          e[d] = xi[d] - xj[d];
-          r2 += e[d] * e[d];
+          const Real e = xi[d] - xj[d];
+          r2 += e * e;
         }
         // written for every candidate, kept (p advanced) only inside the support: no branch
         // to mispredict; a rejected candidate's slot is overwritten by the next one (p <= c)
         pair_j[p] = j;
-        kern.value_and_gradient_factor(std::sqrt(r2), pair_w[p], pair_grad[p]);
-        pair_dx[p] = e;
-        p += (r2 < support2) ? 1 : 0;
+        Real w, factor;
+        kern.value_and_gradient_factor(std::sqrt(r2), w, factor);
+        pair_grad[p] = factor;
+        if constexpr (decltype(with_values)::value) pair_w[p] = w;
+        p += (r2 < inside2) ? 1 : 0;
       }
     }
     last_all[i] = p;
+  };
+  for_each_particle(0, n, [&](std::ptrdiff_t i) {
+    if (i >= values_from) filter_row(i, std::true_type{});
+    else filter_row(i, std::false_type{});
   });
   std::size_t total = 0;
   for (std::ptrdiff_t i = 0; i < n; ++i) total += pairs.last[i] - offset_[i];
@@ -221,12 +228,16 @@ template class CellGrid<3>;
 template class VerletList<2>;
 template class VerletList<3>;
 template void VerletList<2>::filter_pairs(const RowBlock<2>&, const std::vector<char>&,
-                                          const WendlandC2<2>&, PairList<2>&) const;
+                                          const WendlandC2<2>&, std::ptrdiff_t,
+                                          PairList<2>&) const;
 template void VerletList<2>::filter_pairs(const RowBlock<2>&, const std::vector<char>&,
-                                          const CubicSpline<2>&, PairList<2>&) const;
+                                          const CubicSpline<2>&, std::ptrdiff_t,
+                                          PairList<2>&) const;
 template void VerletList<3>::filter_pairs(const RowBlock<3>&, const std::vector<char>&,
-                                          const WendlandC2<3>&, PairList<3>&) const;
+                                          const WendlandC2<3>&, std::ptrdiff_t,
+                                          PairList<3>&) const;
 template void VerletList<3>::filter_pairs(const RowBlock<3>&, const std::vector<char>&,
-                                          const CubicSpline<3>&, PairList<3>&) const;
+                                          const CubicSpline<3>&, std::ptrdiff_t,
+                                          PairList<3>&) const;
 
 }  // namespace sphsand

@@ -94,6 +94,7 @@ void Simulation<D>::build_neighbours(bool allow_sort) {
   const bool sort_due = allow_sort && spec_.numerics.sort_interval > 0 &&
                         steps_ % spec_.numerics.sort_interval == 0;
   if (sort_due || verlet_.stale(p_.position, active_)) {
+    const auto start = std::chrono::steady_clock::now();
     if (sort_due) {
       // sorted on cells of the support, not of the list: the order must not depend on the skin
       grid_.build(p_.position, active_, 2.0 * h_);
@@ -101,9 +102,13 @@ void Simulation<D>::build_neighbours(bool allow_sort) {
     }
     grid_.build(p_.position, active_, verlet_.cell_size());
     verlet_.rebuild(grid_, p_.position, active_, p_.n_soil);
+    phase_times_.neighbour_rebuild +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   with_kernel<D>(spec_.numerics.kernel, h_, [&](const auto& kernel) {
-    verlet_.filter_pairs(p_.position, active_, kernel, pairs_);
+    // W_ij is used by the wall dummies' interpolation and by the artificial stress only
+    const std::ptrdiff_t values_from = spec_.numerics.artificial_stress ? 0 : p_.n_soil;
+    verlet_.filter_pairs(p_.position, active_, kernel, values_from, pairs_);
   });
 }
 
@@ -118,6 +123,7 @@ void Simulation<D>::fill_walls(bool velocity_only) {
     Real sum_w = 0, c = 0;
     Vec<D> v = Vec<D>::Zero();
     Voigt6 sigma = Voigt6::Zero();
+    const Vec<D> xw = p_.x(w);
     for (std::int32_t k = pairs_.begin(w); k < pairs_.end(w); ++k) {
       const std::int32_t f = pairs_.j[k];
       const Real wk = pairs_.w[k];
@@ -126,7 +132,8 @@ void Simulation<D>::fill_walls(bool velocity_only) {
       if (!velocity_only) {
         c += wk * p_.wave_speed[f];
         // the wall does not accelerate here (prescribed constant velocity): a_wall = 0
-        const Real hydro = p_.density[f] * g.dot(pairs_.dx[k]);
+        const Vec<D> dx = xw - p_.x(f);
+        const Real hydro = p_.density[f] * g.dot(dx);
         sigma += wk * (p_.sigma(f) - hydro * identity_voigt());
       }
     }
@@ -224,6 +231,7 @@ void Simulation<D>::force_loop() {
   };
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
+    const Vec<D> xi = p_.x(i);
     const Real rho_i = p_.density[i];
     const MatD<D> si = scaled(i);
     MatD<D> ri = MatD<D>::Zero();
@@ -233,8 +241,8 @@ void Simulation<D>::force_loop() {
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
-      const Vec<D> grad = pairs_.grad(k);
-      const Vec<D>& dx = pairs_.dx[k];
+      const Vec<D> dx = xi - p_.x(j);
+      const Vec<D> grad = pairs_.grad(k, dx);
       const Real rho_j = p_.density[j];
       MatD<D> term = si + scaled(j);
       if constexpr (with_artificial_stress) {
@@ -311,13 +319,15 @@ void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
   const Real floor2 = spec_.numerics.correction_floor * spec_.numerics.correction_floor;
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
+    const Vec<D> xi = p_.x(i);
     MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
       const Real volume = p_.mass[j] / p_.density[j];
-      const Vec<D> grad = pairs_.grad(k);
+      const Vec<D> dx = xi - p_.x(j);
+      const Vec<D> grad = pairs_.grad(k, dx);
       raw += volume * (p_.v(j) - vi) * grad.transpose();
-      if constexpr (Corrected) M -= volume * grad * pairs_.dx[k].transpose();
+      if constexpr (Corrected) M -= volume * grad * dx.transpose();
     }
     if constexpr (Corrected) {
       // Bonet & Lok (1999) correction C_i = M_i^-1, in the same pass over the pairs, applied

@@ -5,7 +5,10 @@
 //    the last build (then no pair can have come within the support unseen), when the set of
 //    active particles changes, or when the material is re-sorted by cell;
 //  - every step, the pair list of the step is filtered from the candidates (r < support) with
-//    the pair data cached (j, W_ij, grad_i W_ij, x_i - x_j), so every later pass reuses it.
+//    the pair data cached (j and W'(r)/r; W_ij only for the rows that use it), so every later
+//    pass reuses it. x_i - x_j is not stored: the passes form it from the positions, which fit
+//    in cache, while the pair arrays do not (at 10k particles 36 bytes a candidate were 10 MB
+//    written a step, and the filter was bound by memory bandwidth on two threads).
 //
 // Who sees whom: a material particle sees every active particle within the support (material
 // and wall dummies); a wall dummy sees only material particles (it is filled from them).
@@ -30,15 +33,15 @@ struct PairList {
   std::vector<std::int32_t> first;   ///< size n_total + 1: the candidate slots of i start here
   std::vector<std::int32_t> last;    ///< size n_total: one past the last pair of i
   std::vector<std::int32_t> j;
-  std::vector<Real> w;               ///< W(|x_i - x_j|)
+  std::vector<Real> w;               ///< W(|x_i - x_j|), for rows i >= values_from only
   std::vector<Real> grad_factor;     ///< W'(r) / r: grad_i W_ij = grad_factor (x_i - x_j)
-  std::vector<Vec<D>> dx;            ///< x_i - x_j
+  std::ptrdiff_t values_from = 0;    ///< first row whose pairs carry W_ij
   std::size_t count = 0;             ///< number of pairs
   std::int32_t begin(std::ptrdiff_t i) const { return first[i]; }
   std::int32_t end(std::ptrdiff_t i) const { return last[i]; }
   std::size_t size() const { return count; }
-  /// grad_i W_ij, formed where it is used (a scalar stored per pair, not a vector)
-  Vec<D> grad(std::int32_t k) const { return grad_factor[k] * dx[k]; }
+  /// grad_i W_ij from the pair's x_i - x_j (formed where it is used from the positions)
+  Vec<D> grad(std::int32_t k, const Vec<D>& dx) const { return grad_factor[k] * dx; }
 };
 
 template <int D>
@@ -90,10 +93,11 @@ class VerletList {
   void rebuild(const CellGrid<D>& grid, const RowBlock<D>& position,
                const std::vector<char>& active, std::ptrdiff_t n_soil);
   void invalidate() { valid_ = false; }
-  /// The pairs within the support, in candidate order, with the pair data of `kernel`.
+  /// The pairs within the support, in candidate order, with the pair data of `kernel`; the
+  /// kernel values W_ij for the rows from `values_from` on (the rows that use them).
   template <class Kernel>
   void filter_pairs(const RowBlock<D>& position, const std::vector<char>& active,
-                    const Kernel& kernel, PairList<D>& pairs) const;
+                    const Kernel& kernel, std::ptrdiff_t values_from, PairList<D>& pairs) const;
   long builds() const { return builds_; }
   std::size_t size() const { return j_.size(); }
 

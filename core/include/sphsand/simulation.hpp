@@ -54,6 +54,7 @@ struct EnergyLedger {
 /// Wall-clock seconds spent in each phase of step() since the last reset (benchmarks/).
 struct PhaseTimes {
   double neighbours = 0;         ///< wall activity, cell grid, re-sort, pair list
+  double neighbour_rebuild = 0;  ///< of which: re-sort, cell grid and candidate (Verlet) list
   double forces = 0;             ///< wall dummies (stress), corrections, momentum equation
   double velocity_gradient = 0;  ///< wall dummies (velocity), L_i
   double stress_update = 0;      ///< continuity, Jaumann rotation, constitutive update, wave speeds
