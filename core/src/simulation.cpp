@@ -350,18 +350,14 @@ void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
 
 template <int D>
 void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
-  const Real dt = dt_;
-  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
-    const MatD<D> Li = Eigen::Map<const MatD<D>>(L.data() + D * D * i).transpose();
-    Mat3 L3 = Mat3::Zero();
-    L3.template topLeftCorner<D, D>() = Li;
-    const Mat3 rate = 0.5 * (L3 + L3.transpose());
-    const Mat3 spin = 0.5 * (L3 - L3.transpose());
-    p_.density[i] *= std::exp(-rate.trace() * dt);
-    p_.stress.row(i) = jaumann_rotate(p_.sigma(i), spin, dt).transpose();
-    p_.strain_increment.row(i) = (dt * to_voigt(rate)).transpose();
-  });
-  model_->update_all(p_.n_soil, p_.stress.data(), p_.strain_increment.data(), p_.state.data());
+  // continuity and the Jaumann rotation (objective_step.hpp), the constitutive update and the
+  // wave speed at the new state, particle by particle in one pass
+  ObjectiveStep<D> objective;
+  objective.velocity_gradient = L.data();
+  objective.dt = dt_;
+  objective.density = p_.density.data();
+  objective.strain_increment = p_.strain_increment.data();
+  model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data());
 }
 
 template <int D>
@@ -546,9 +542,6 @@ void Simulation<D>::step() {
   ++steps_;
   check_guards();
   lap(pt.integration);
-  model_->wave_speed_all(p_.n_soil, p_.stress.data(), p_.state.data(), p_.density.data(),
-                         p_.wave_speed.data());
-  lap(pt.stress_update);
   dt_previous_ = dt_;
   dt_ = stable_dt();
   lap(pt.integration);

@@ -12,12 +12,16 @@
 // A model class derives from ModelBase<Model> and writes non-virtual `update_point` and
 // `wave_speed_point`; ModelBase provides the batch loops so that the per-particle call is
 // inlined (no virtual dispatch inside the loop) and the loop runs through for_each_particle.
+// The engine's step uses step_all: for each particle the integrator's ObjectiveStep (continuity
+// and the Jaumann rotation, objective_step.hpp), then update_point, then the wave speed, in one
+// pass (the particle's stress row is touched by one thread once a step).
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sphsand/objective_step.hpp"
 #include "sphsand/parallel.hpp"
 #include "sphsand/types.hpp"
 
@@ -42,6 +46,12 @@ class ConstitutiveModel {
                           Real* state) const = 0;
   virtual void wave_speed_all(std::ptrdiff_t n, const Real* stress, const Real* state,
                               const Real* density, Real* speed) const = 0;
+  /// The stress step of rows [0, n): step.prepare(i) (continuity, rotation, strain increment),
+  /// the constitutive update, and the wave speed at the new state, particle by particle.
+  virtual void step_all(std::ptrdiff_t n, const ObjectiveStep<2>& step, Real* stress, Real* state,
+                        Real* speed) const = 0;
+  virtual void step_all(std::ptrdiff_t n, const ObjectiveStep<3>& step, Real* stress, Real* state,
+                        Real* speed) const = 0;
 };
 
 template <class Model>
@@ -73,9 +83,32 @@ class ModelBase : public ConstitutiveModel {
       speed[i] = self().wave_speed_point(Eigen::Map<const Voigt6>(stress + 6 * i), st, density[i]);
     });
   }
+  void step_all(std::ptrdiff_t n, const ObjectiveStep<2>& step, Real* stress, Real* state,
+                Real* speed) const override {
+    step_rows(n, step, stress, state, speed);
+  }
+  void step_all(std::ptrdiff_t n, const ObjectiveStep<3>& step, Real* stress, Real* state,
+                Real* speed) const override {
+    step_rows(n, step, stress, state, speed);
+  }
 
  private:
   const Model& self() const { return static_cast<const Model&>(*this); }
+  template <int D>
+  void step_rows(std::ptrdiff_t n, const ObjectiveStep<D>& step, Real* stress, Real* state,
+                 Real* speed) const {
+    for_each_particle_uneven(0, n, [&](std::ptrdiff_t i) {
+      Eigen::Map<Voigt6> sigma(stress + 6 * i);
+      Voigt6 s = sigma, strain;
+      step.prepare(i, s, strain);
+      State st;
+      for (int k = 0; k < kMaxState; ++k) st[k] = state[kMaxState * i + k];
+      self().update_point(s, strain, st);
+      sigma = s;
+      for (int k = 0; k < kMaxState; ++k) state[kMaxState * i + k] = st[k];
+      speed[i] = self().wave_speed_point(s, st, step.density[i]);
+    });
+  }
 };
 
 }  // namespace sphsand
