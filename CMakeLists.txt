@@ -29,9 +29,6 @@ target_include_directories(sphsand_core PUBLIC core/include)
 target_link_libraries(sphsand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 set_target_properties(sphsand_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
-if(SPHSAND_NATIVE)
-  target_compile_options(sphsand_core PRIVATE -march=native)
-endif()
 
 # the engine's git revision, baked in at build time (the run record carries it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -51,6 +48,12 @@ pybind11_add_module(_core MODULE
   bindings/register_models.cpp
   bindings/register_tools.cpp)
 target_link_libraries(_core PRIVATE sphsand_core)
+if(SPHSAND_NATIVE)
+  # both targets, never one: Eigen's fixed-size types change their alignment with the vector
+  # width, and a core built for AVX called from bindings built for SSE2 corrupts the heap
+  target_compile_options(sphsand_core PRIVATE -march=native)
+  target_compile_options(_core PRIVATE -march=native)
+endif()
 target_compile_definitions(_core PRIVATE SPHSAND_GIT_REVISION="${SPHSAND_GIT_REVISION}"
                                          SPHSAND_VERSION="${SKBUILD_PROJECT_VERSION}")
 install(TARGETS _core DESTINATION sphsand)
