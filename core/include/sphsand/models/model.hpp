@@ -40,10 +40,8 @@ class ConstitutiveModel {
   /// Current P-wave speed sqrt((K + 4G/3)/rho) for the time-step criterion.
   virtual Real wave_speed(const Voigt6& stress, const State& state, Real density) const = 0;
 
-  /// Batch forms over rows [0, n) of row-major blocks (stride 6 for stress/strain,
-  /// kMaxState for state).
-  virtual void update_all(std::ptrdiff_t n, Real* stress, const Real* strain_increment,
-                          Real* state) const = 0;
+  /// Batch forms over rows [0, n) of row-major blocks (stride 6 for stress, kMaxState for
+  /// state).
   virtual void wave_speed_all(std::ptrdiff_t n, const Real* stress, const Real* state,
                               const Real* density, Real* speed) const = 0;
   /// The stress step of rows [0, n): step.prepare(i) (continuity, rotation, strain increment),
@@ -62,18 +60,6 @@ class ModelBase : public ConstitutiveModel {
   }
   Real wave_speed(const Voigt6& stress, const State& state, Real density) const override {
     return self().wave_speed_point(stress, state, density);
-  }
-  void update_all(std::ptrdiff_t n, Real* stress, const Real* strain_increment,
-                  Real* state) const override {
-    for_each_particle_uneven(0, n, [&](std::ptrdiff_t i) {
-      Eigen::Map<Voigt6> sigma(stress + 6 * i);
-      Voigt6 s = sigma;
-      State st;
-      for (int k = 0; k < kMaxState; ++k) st[k] = state[kMaxState * i + k];
-      self().update_point(s, Eigen::Map<const Voigt6>(strain_increment + 6 * i), st);
-      sigma = s;
-      for (int k = 0; k < kMaxState; ++k) state[kMaxState * i + k] = st[k];
-    });
   }
   void wave_speed_all(std::ptrdiff_t n, const Real* stress, const Real* state,
                       const Real* density, Real* speed) const override {
