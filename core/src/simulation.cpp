@@ -357,7 +357,8 @@ void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
   objective.dt = dt_;
   objective.density = p_.density.data();
   objective.strain_increment = p_.strain_increment.data();
-  model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data());
+  model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data(),
+                   stress_schedule_);
 }
 
 template <int D>

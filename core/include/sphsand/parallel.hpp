@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -31,24 +32,58 @@ inline void for_each_particle(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
   for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
 }
 
-/// Items per chunk handed out to the threads by for_each_particle_uneven.
-constexpr std::ptrdiff_t kUnevenChunk = 128;
+/// Items per block of a BalancedRanges loop: the unit of its cost measurement and partition.
+constexpr std::ptrdiff_t kBalanceBlock = 128;
 
-/// As for_each_particle, for loops whose cost varies from item to item (the constitutive
-/// update: an elastic point costs one yield test, a plastic one a return mapping, and plastic
-/// points cluster in space, so equal static blocks leave one thread waiting). Chunks are taken
-/// dynamically; each item still writes only its own outputs, so the result is the same.
-template <class F>
-inline void for_each_particle_uneven(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
+/// A loop whose cost varies from item to item (the constitutive update: an elastic point costs
+/// one yield test, a plastic one a Newton return, and plastic points cluster in space), run as
+/// one contiguous range of items per thread whose boundaries balance the cost each block of
+/// kBalanceBlock items took in the previous call (equal ranges the first time). Contiguous
+/// ranges keep a particle's rows with the thread that the static loops give them (under a
+/// dynamic schedule they moved between the cores' caches: 0.2-0.3 ms of a 6 ms step at 10k
+/// particles on two threads). Each item still writes only its own outputs, so the results do
+/// not depend on the partition or on the number of threads. The object holds the costs
+/// between calls: one per loop, owned by the caller, used by one loop at a time.
+class BalancedRanges {
+ public:
+  template <class F>
+  void run(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
+    const std::ptrdiff_t n = end - begin;
 #ifdef _OPENMP
-  if (end - begin >= kSerialThreshold) {
-#pragma omp parallel for schedule(dynamic, kUnevenChunk)
-    for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
-    return;
-  }
+    if (n >= kSerialThreshold && omp_get_max_threads() > 1) {
+      const std::ptrdiff_t blocks = (n + kBalanceBlock - 1) / kBalanceBlock;
+      if (static_cast<std::ptrdiff_t>(cost_.size()) != blocks) cost_.assign(blocks, 1.0);
+      prefix_.resize(blocks + 1);
+      prefix_[0] = 0.0;
+      for (std::ptrdiff_t b = 0; b < blocks; ++b) prefix_[b + 1] = prefix_[b] + cost_[b];
+#pragma omp parallel
+      {
+        const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+        const std::ptrdiff_t first = boundary(t, threads, blocks), last = boundary(t + 1, threads, blocks);
+        for (std::ptrdiff_t b = first; b < last; ++b) {
+          const auto start = std::chrono::steady_clock::now();
+          const std::ptrdiff_t a = begin + b * kBalanceBlock, z = std::min(end, a + kBalanceBlock);
+          for (std::ptrdiff_t i = a; i < z; ++i) f(i);
+          cost_[b] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+      }
+      return;
+    }
 #endif
-  for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
-}
+    for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
+  }
+
+ private:
+  /// The first block of thread t: where the cumulative cost passes t / threads of the total.
+  std::ptrdiff_t boundary(int t, int threads, std::ptrdiff_t blocks) const {
+    if (t <= 0) return 0;
+    if (t >= threads) return blocks;
+    const double target = prefix_[blocks] * t / threads;
+    return std::lower_bound(prefix_.begin(), prefix_.end(), target) - prefix_.begin();
+  }
+  std::vector<double> cost_;    ///< seconds per block in the last call
+  std::vector<double> prefix_;  ///< cumulative cost, blocks + 1
+};
 
 /// max over i of f(i) (order independent, so thread-count independent); returns init if empty.
 template <class F>

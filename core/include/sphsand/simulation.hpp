@@ -151,6 +151,7 @@ class Simulation {
   long steps_ = 0;
   EnergyLedger ledger_;
   PhaseTimes phase_times_;
+  BalancedRanges stress_schedule_;  ///< the stress step's cost-balanced ranges (parallel.hpp)
   struct EnergyGuard { bool armed = false; Real potential = 0, kinetic = 0, limit = 0, scale = 0; };
   EnergyGuard guard_;
 };

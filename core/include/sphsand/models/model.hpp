@@ -46,10 +46,11 @@ class ConstitutiveModel {
                               const Real* density, Real* speed) const = 0;
   /// The stress step of rows [0, n): step.prepare(i) (continuity, rotation, strain increment),
   /// the constitutive update, and the wave speed at the new state, particle by particle.
+  /// `schedule` is the caller's (it keeps the per-block costs of the last call).
   virtual void step_all(std::ptrdiff_t n, const ObjectiveStep<2>& step, Real* stress, Real* state,
-                        Real* speed) const = 0;
+                        Real* speed, BalancedRanges& schedule) const = 0;
   virtual void step_all(std::ptrdiff_t n, const ObjectiveStep<3>& step, Real* stress, Real* state,
-                        Real* speed) const = 0;
+                        Real* speed, BalancedRanges& schedule) const = 0;
 };
 
 template <class Model>
@@ -70,20 +71,20 @@ class ModelBase : public ConstitutiveModel {
     });
   }
   void step_all(std::ptrdiff_t n, const ObjectiveStep<2>& step, Real* stress, Real* state,
-                Real* speed) const override {
-    step_rows(n, step, stress, state, speed);
+                Real* speed, BalancedRanges& schedule) const override {
+    step_rows(n, step, stress, state, speed, schedule);
   }
   void step_all(std::ptrdiff_t n, const ObjectiveStep<3>& step, Real* stress, Real* state,
-                Real* speed) const override {
-    step_rows(n, step, stress, state, speed);
+                Real* speed, BalancedRanges& schedule) const override {
+    step_rows(n, step, stress, state, speed, schedule);
   }
 
  private:
   const Model& self() const { return static_cast<const Model&>(*this); }
   template <int D>
   void step_rows(std::ptrdiff_t n, const ObjectiveStep<D>& step, Real* stress, Real* state,
-                 Real* speed) const {
-    for_each_particle_uneven(0, n, [&](std::ptrdiff_t i) {
+                 Real* speed, BalancedRanges& schedule) const {
+    schedule.run(0, n, [&](std::ptrdiff_t i) {
       Eigen::Map<Voigt6> sigma(stress + 6 * i);
       Voigt6 s = sigma, strain;
       step.prepare(i, s, strain);
