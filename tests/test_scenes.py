@@ -114,11 +114,12 @@ def test_dense_dilates_and_loose_contracts_towards_the_critical_state(sand_colum
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
-    "the paper's ordering (Yin et al. 2018: above a = 1.15 the denser column runs out less) is "
-    "not reproduced: at 5 mm the denser runs out farther, outside the round-off spread (five "
-    "storage orders each: 5.68-5.84 for e0 = 0.75, 5.27-5.46 for 1.05), because its deposit "
-    "dilates to 1.088 of the column's area and the loose one contracts to 0.940 (README, Known "
-    "limitations). strict: a change that restores the order must be looked at, not absorbed"))
+    "the paper's ordering (Yin et al. 2018: above a = 1.15 the denser column runs out less) "
+    "needs a finer spacing: at 5 mm the denser runs out farther, outside the round-off spread "
+    "(five storage orders each: 5.68-5.84 for e0 = 0.75, 5.27-5.46 for 1.05; its deposit "
+    "dilates to 1.088 of the column's area, the loose one contracts to 0.940); at 2.5 mm the "
+    "looser runs out 0.8 % farther (6.034 against 5.985). README, Known limitations. strict: a "
+    "change that restores the order at 5 mm must be looked at, not absorbed"))
 def test_looser_runs_farther_at_5_mm():
     """The paper's claim at 5 mm (20 x 60 particles, about 2 min a run): the looser column runs
     out farther, the denser stands higher. The previous engine (7eaf5d4) gave 5.59 (e0 = 1.05)
