@@ -166,7 +166,6 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
   const Real support2 = support_ * support_;
   pairs.first = offset_;
   pairs.last.assign(n, 0);
-  pairs.values_from = values_from;
   const std::size_t capacity = j_.size();
   pairs.j.resize(capacity);
   pairs.w.resize(capacity);

@@ -356,7 +356,6 @@ void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
   objective.velocity_gradient = L.data();
   objective.dt = dt_;
   objective.density = p_.density.data();
-  objective.strain_increment = p_.strain_increment.data();
   model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data(),
                    stress_schedule_);
 }

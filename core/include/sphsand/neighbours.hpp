@@ -33,9 +33,8 @@ struct PairList {
   std::vector<std::int32_t> first;   ///< size n_total + 1: the candidate slots of i start here
   std::vector<std::int32_t> last;    ///< size n_total: one past the last pair of i
   std::vector<std::int32_t> j;
-  std::vector<Real> w;               ///< W(|x_i - x_j|), for rows i >= values_from only
+  std::vector<Real> w;               ///< W(|x_i - x_j|), only for the rows filter_pairs was asked for
   std::vector<Real> grad_factor;     ///< W'(r) / r: grad_i W_ij = grad_factor (x_i - x_j)
-  std::ptrdiff_t values_from = 0;    ///< first row whose pairs carry W_ij
   std::size_t count = 0;             ///< number of pairs
   std::int32_t begin(std::ptrdiff_t i) const { return first[i]; }
   std::int32_t end(std::ptrdiff_t i) const { return last[i]; }

@@ -3,7 +3,8 @@
 //   rho_i <- rho_i exp(-tr(D_i) dt)                       (continuity, exact for constant D)
 //   sigma_i <- sigma_i + dt (W_i sigma_i - sigma_i W_i)   (Jaumann rotation; Gray, Monaghan &
 //                                                          Swift 2001, eq. 2.4, in rate form)
-//   d eps_i = D_i dt                                      (the strain increment of the model)
+//   d eps_i = D_i dt                                      (the model's strain increment, handed
+//                                                          to it directly, not stored)
 // with D = sym(L), W = skw(L) of the particle's velocity gradient L (plane strain: the D x D
 // block of the 3 x 3 tensors, the rest zero). The model's batch loop (ModelBase::step_all) calls
 // prepare(i) just before its constitutive update of particle i and then stores the particle's
@@ -26,7 +27,6 @@ struct ObjectiveStep {
   const Real* velocity_gradient = nullptr;  ///< row-major D x D per particle, L_ab = dv_a/dx_b
   Real dt = 0;
   Real* density = nullptr;                  ///< updated in place
-  Real* strain_increment = nullptr;         ///< 6 per particle (Voigt, tensor components), written
 
   /// Continuity for particle i, its stress rotated in place, and its strain increment.
   void prepare(std::ptrdiff_t i, Voigt6& sigma, Voigt6& strain) const {
@@ -38,7 +38,6 @@ struct ObjectiveStep {
     density[i] *= std::exp(-rate.trace() * dt);
     sigma = jaumann_rotate(sigma, spin, dt);
     strain = dt * to_voigt(rate);
-    Eigen::Map<Voigt6>(strain_increment + 6 * i) = strain;
   }
 };
 

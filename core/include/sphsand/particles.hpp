@@ -25,7 +25,6 @@ struct Particles {
   Column mass;                ///< kg (per unit thickness in 2D: kg/m)
   Column density;             ///< kg/m^3
   RowBlock<6> stress;         ///< Pa, Cauchy, tension positive, Voigt order of types.hpp
-  RowBlock<6> strain_increment;  ///< tensor components of sym(L) dt of the last step
   RowBlock<kMaxState> state;  ///< constitutive state, meaning given by the model's state_names()
   Column wave_speed;          ///< m/s, current P-wave speed from the model (walls: copied)
   IndexColumn id;             ///< original index of the particle
@@ -40,7 +39,6 @@ struct Particles {
     mass.setZero(total);
     density.setZero(total);
     stress.setZero(total, 6);
-    strain_increment.setZero(total, 6);
     state.setZero(total, kMaxState);
     wave_speed.setZero(total);
     id.resize(total);
@@ -64,7 +62,6 @@ struct Particles {
     permute_rows(mass, begin, order);
     permute_rows(density, begin, order);
     permute_rows(stress, begin, order);
-    permute_rows(strain_increment, begin, order);
     permute_rows(state, begin, order);
     permute_rows(wave_speed, begin, order);
     permute_rows(id, begin, order);

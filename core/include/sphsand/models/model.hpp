@@ -11,7 +11,7 @@
 //
 // A model class derives from ModelBase<Model> and writes non-virtual `update_point` and
 // `wave_speed_point`; ModelBase provides the batch loops so that the per-particle call is
-// inlined (no virtual dispatch inside the loop) and the loop runs through for_each_particle.
+// inlined (no virtual dispatch inside the loop) and the loop runs through parallel.hpp's helpers.
 // The engine's step uses step_all: for each particle the integrator's ObjectiveStep (continuity
 // and the Jaumann rotation, objective_step.hpp), then update_point, then the wave speed, in one
 // pass (the particle's stress row is touched by one thread once a step).
