@@ -317,13 +317,16 @@ template <bool Corrected>
 void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
   using RowMat = Eigen::Matrix<Real, D, D, Eigen::RowMajor>;
   const Real floor2 = spec_.numerics.correction_floor * spec_.numerics.correction_floor;
+  // V_j = m_j / rho_j once per particle, not a division in every pair
+  volume_.resize(p_.n_total);
+  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t j) { volume_[j] = p_.mass[j] / p_.density[j]; });
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
     const Vec<D> xi = p_.x(i);
     MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
-      const Real volume = p_.mass[j] / p_.density[j];
+      const Real volume = volume_[j];
       const Vec<D> dx = xi - p_.x(j);
       const Vec<D> grad = pairs_.grad(k, dx);
       raw += volume * (p_.v(j) - vi) * grad.transpose();
