@@ -23,12 +23,16 @@ add_library(sphsand_core STATIC
   core/src/simulation.cpp
   core/src/simsand.cpp
   core/src/simsand_return.cpp
+  core/src/simsand_block.cpp
   core/src/simsand_cutting_plane.cpp
   core/src/element_driver.cpp)
 target_include_directories(sphsand_core PUBLIC core/include)
 target_link_libraries(sphsand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 set_target_properties(sphsand_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
+# the interleaved SIMSAND return: sqrt without the errno branch, so that the lanes' square
+# roots can share vector instructions (IEEE sqrt is correctly rounded either way: the same bits)
+set_source_files_properties(core/src/simsand_block.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 
 # the engine's git revision, baked in at build time (the run record carries it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -48,6 +48,29 @@ void register_models(py::module_& m) {
         mdl.update(s, de, st);
         return py::make_tuple(s, from_state(st));
       })
+      .def("update_many", [](const ConstitutiveModel& mdl,
+                             py::array_t<double, py::array::c_style | py::array::forcecast> stress,
+                             py::array_t<double, py::array::c_style | py::array::forcecast> de,
+                             py::array_t<double, py::array::c_style | py::array::forcecast> state) {
+        // rows of (stress, strain increment, state) through the stress step's block update
+        const auto n = stress.shape(0);
+        if (stress.ndim() != 2 || stress.shape(1) != 6 || de.ndim() != 2 || de.shape(0) != n ||
+            de.shape(1) != 6 || state.ndim() != 2 || state.shape(0) != n || state.shape(1) > kMaxState)
+          throw py::value_error("update_many needs stress (n, 6), de (n, 6) and state (n, <= 4)");
+        std::vector<Voigt6> s(n), d(n);
+        std::vector<State> st(n, State{});
+        for (py::ssize_t i = 0; i < n; ++i) {
+          for (int k = 0; k < 6; ++k) s[i][k] = stress.at(i, k), d[i][k] = de.at(i, k);
+          for (py::ssize_t k = 0; k < state.shape(1); ++k) st[i][k] = state.at(i, k);
+        }
+        mdl.update_many(n, s.data(), d.data(), st.data());
+        py::array_t<double> s_out({n, py::ssize_t(6)}), st_out({n, py::ssize_t(kMaxState)});
+        for (py::ssize_t i = 0; i < n; ++i) {
+          for (int k = 0; k < 6; ++k) s_out.mutable_at(i, k) = s[i][k];
+          for (int k = 0; k < kMaxState; ++k) st_out.mutable_at(i, k) = st[i][k];
+        }
+        return py::make_tuple(s_out, st_out);
+      })
       .def("wave_speed", [](const ConstitutiveModel& mdl, const Voigt6& stress,
                             const std::vector<double>& state, double rho) {
         return mdl.wave_speed(stress, to_state(state), rho);

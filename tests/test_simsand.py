@@ -212,3 +212,37 @@ def test_return_solves_the_backward_euler_equations(toyoura, rng):
         assert abs(end["f"]) <= 1e-8 * scale
         checked += 1
     assert checked > 1000
+
+
+def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
+    """The engine's stress step updates SIMSAND points a block at a time, their Newton returns
+    interleaved (core/src/simsand_block.cpp). Each point must come out exactly as update()
+    gives it: elastic, plastic, apex (trial in tension), the Newton iterate heading into
+    tension, increments large enough to be sub-stepped, and near-zero pressure."""
+    n = 3000
+    stress, de, state = np.zeros((n, 6)), np.zeros((n, 6)), np.zeros((n, 4))
+    for i in range(n):
+        e, eps_d = rng.uniform(0.6, 1.15), rng.choice([0.0, rng.uniform(0.0, 0.3)])
+        p_hi = rng.choice([300.0, 6e3, 300e3])
+        sig = random_stress(rng, p_lo=min(rng.choice([1.0, 200.0, 5e3]), 0.5 * p_hi), p_hi=p_hi)
+        pt = toyoura.simsand_evaluate(sig, e, eps_d)
+        if pt["f"] > 0:
+            p = sig[:3].mean()
+            dev = sig - p * np.array([1, 1, 1, 0, 0, 0])
+            sig = p * np.array([1, 1, 1, 0, 0, 0]) + dev * (0.999 * pt["hardening"] * p / pt["q"])
+        stress[i] = -sig
+        de[i] = rng.uniform(-1e-4, 1e-4, size=6) * rng.choice([1e-3, 0.1, 1.0, 1.0, 5.0])
+        state[i, :2] = e, eps_d
+    block_stress, block_state = toyoura.update_many(stress, de, state)
+    kinds = {"elastic": 0, "plastic": 0, "apex": 0}
+    for i in range(n):
+        s, st = toyoura.update(stress[i], de[i], list(state[i]))
+        assert np.array_equal(block_stress[i], np.asarray(s)), i
+        assert np.array_equal(block_state[i], np.asarray(st)), i
+        if np.all(np.asarray(s)[:3] == 0) and np.all(np.asarray(s)[3:] == 0):
+            kinds["apex"] += 1
+        elif st[1] > state[i, 1]:
+            kinds["plastic"] += 1
+        else:
+            kinds["elastic"] += 1
+    assert min(kinds.values()) > 100, kinds

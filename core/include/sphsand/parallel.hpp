@@ -46,8 +46,10 @@ constexpr std::ptrdiff_t kBalanceBlock = 128;
 /// between calls: one per loop, owned by the caller, used by one loop at a time.
 class BalancedRanges {
  public:
-  template <class F>
-  void run(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
+  /// g(a, z) does items [a, z), at most kBalanceBlock of them: a block at a time, so that a
+  /// model can interleave the work of several items (Simsand::update_block).
+  template <class G>
+  void run_blocks(std::ptrdiff_t begin, std::ptrdiff_t end, G&& g) {
     const std::ptrdiff_t n = end - begin;
 #ifdef _OPENMP
     if (n >= kSerialThreshold && omp_get_max_threads() > 1) {
@@ -63,14 +65,14 @@ class BalancedRanges {
         for (std::ptrdiff_t b = first; b < last; ++b) {
           const auto start = std::chrono::steady_clock::now();
           const std::ptrdiff_t a = begin + b * kBalanceBlock, z = std::min(end, a + kBalanceBlock);
-          for (std::ptrdiff_t i = a; i < z; ++i) f(i);
+          g(a, z);
           cost_[b] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
       }
       return;
     }
 #endif
-    for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
+    for (std::ptrdiff_t a = begin; a < end; a += kBalanceBlock) g(a, std::min(end, a + kBalanceBlock));
   }
 
  private:

@@ -12,11 +12,14 @@
 // A model class derives from ModelBase<Model> and writes non-virtual `update_point` and
 // `wave_speed_point`; ModelBase provides the batch loops so that the per-particle call is
 // inlined (no virtual dispatch inside the loop) and the loop runs through parallel.hpp's helpers.
-// The engine's step uses step_all: for each particle the integrator's ObjectiveStep (continuity
-// and the Jaumann rotation, objective_step.hpp), then update_point, then the wave speed, in one
-// pass (the particle's stress row is touched by one thread once a step).
+// The engine's step uses step_all, a block of kBalanceBlock particles at a time: for each the
+// integrator's ObjectiveStep (continuity and the Jaumann rotation, objective_step.hpp), then the
+// model's update_block (by default update_point for each point; SIMSAND interleaves the
+// returns of the block's points), then the wave speed (a particle's stress row is read and
+// written by one thread once a step).
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +42,10 @@ class ConstitutiveModel {
   virtual void update(Voigt6& stress, const Voigt6& strain_increment, State& state) const = 0;
   /// Current P-wave speed sqrt((K + 4G/3)/rho) for the time-step criterion.
   virtual Real wave_speed(const Voigt6& stress, const State& state, Real density) const = 0;
+  /// update() for n points, as the stress step hands them over (a block at a time); the result
+  /// of each point is that of update() to the last bit.
+  virtual void update_many(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
+                           State* state) const = 0;
 
   /// Batch forms over rows [0, n) of row-major blocks (stride 6 for stress, kMaxState for
   /// state).
@@ -62,6 +69,17 @@ class ModelBase : public ConstitutiveModel {
   Real wave_speed(const Voigt6& stress, const State& state, Real density) const override {
     return self().wave_speed_point(stress, state, density);
   }
+  void update_many(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
+                   State* state) const override {
+    for (std::ptrdiff_t a = 0; a < n; a += kBalanceBlock)
+      self().update_block(std::min(n - a, kBalanceBlock), stress + a, strain_increment + a, state + a);
+  }
+  /// The constitutive update of n points (a block of the stress step); a model may replace it
+  /// with one that interleaves the points' work, with the same result for each point.
+  void update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
+                    State* state) const {
+    for (std::ptrdiff_t k = 0; k < n; ++k) self().update_point(stress[k], strain_increment[k], state[k]);
+  }
   void wave_speed_all(std::ptrdiff_t n, const Real* stress, const Real* state,
                       const Real* density, Real* speed) const override {
     for_each_particle(0, n, [&](std::ptrdiff_t i) {
@@ -84,16 +102,20 @@ class ModelBase : public ConstitutiveModel {
   template <int D>
   void step_rows(std::ptrdiff_t n, const ObjectiveStep<D>& step, Real* stress, Real* state,
                  Real* speed, BalancedRanges& schedule) const {
-    schedule.run(0, n, [&](std::ptrdiff_t i) {
-      Eigen::Map<Voigt6> sigma(stress + 6 * i);
-      Voigt6 s = sigma, strain;
-      step.prepare(i, s, strain);
-      State st;
-      for (int k = 0; k < kMaxState; ++k) st[k] = state[kMaxState * i + k];
-      self().update_point(s, strain, st);
-      sigma = s;
-      for (int k = 0; k < kMaxState; ++k) state[kMaxState * i + k] = st[k];
-      speed[i] = self().wave_speed_point(s, st, step.density[i]);
+    schedule.run_blocks(0, n, [&](std::ptrdiff_t a, std::ptrdiff_t z) {
+      std::array<Voigt6, kBalanceBlock> s, strain;
+      std::array<State, kBalanceBlock> st;
+      for (std::ptrdiff_t i = a; i < z; ++i) {
+        s[i - a] = Eigen::Map<const Voigt6>(stress + 6 * i);
+        step.prepare(i, s[i - a], strain[i - a]);
+        for (int k = 0; k < kMaxState; ++k) st[i - a][k] = state[kMaxState * i + k];
+      }
+      self().update_block(z - a, s.data(), strain.data(), st.data());
+      for (std::ptrdiff_t i = a; i < z; ++i) {
+        Eigen::Map<Voigt6>(stress + 6 * i) = s[i - a];
+        for (int k = 0; k < kMaxState; ++k) state[kMaxState * i + k] = st[i - a][k];
+        speed[i] = self().wave_speed_point(s[i - a], st[i - a], step.density[i]);
+      }
     });
   }
 };

@@ -75,6 +75,9 @@ class Simsand final : public ModelBase<Simsand> {
   }
   State initial_state(const Voigt6& stress, Real density) const override;
   void update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const;
+  /// update_point for n points, their returns interleaved (simsand_block.cpp); the same result.
+  void update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
+                    State* state) const;
   Real wave_speed_point(const Voigt6& stress, const State& state, Real density) const;
 
   // Soil-mechanics convention (compression positive) below.
@@ -97,6 +100,8 @@ class Simsand final : public ModelBase<Simsand> {
   };
   Radial radial(Real p, Real void_ratio, Real s3, bool with_pt) const;
   void add_phase_transformation(Radial& r, Real s3) const;
+  /// radial(p[l], e[l], s3[l], true) for four points at once (simsand_block.cpp).
+  void radial_lanes(const Real* p, const Real* e, const Real* s3, Radial* out) const;
   /// One state, evaluated in stages that share the invariants and the pow/exp calls: the yield
   /// function first (all an elastic point needs), then df/dsigma' and dg/dsigma' on demand.
   struct Full {
