@@ -30,9 +30,10 @@ target_include_directories(sphsand_core PUBLIC core/include)
 target_link_libraries(sphsand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 set_target_properties(sphsand_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
-# the interleaved SIMSAND return: sqrt without the errno branch, so that the lanes' square
-# roots can share vector instructions (IEEE sqrt is correctly rounded either way: the same bits)
-set_source_files_properties(core/src/simsand_block.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+# sqrt without the errno branch (the engine never reads errno): the interleaved SIMSAND return's
+# square roots can share vector instructions; IEEE sqrt is correctly rounded either way, so the
+# results are the same to the last bit
+target_compile_options(sphsand_core PRIVATE -fno-math-errno)
 
 # the engine's git revision, baked in at build time (the run record carries it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
