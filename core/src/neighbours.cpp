@@ -213,7 +213,9 @@ void VerletList<D>::filter_pairs(const RowBlock<D>& position, const std::vector<
     }
     last_all[i] = p;
   };
-  for_each_particle(0, n, [&](std::ptrdiff_t i) {
+  // rows split between the threads by their candidate counts (a wall row has about half a
+  // material row's candidates, a free-surface row fewer, an inactive one none)
+  for_each_by_work(n, offset_all, [&](std::ptrdiff_t i) {
     if (i >= values_from) filter_row(i, std::true_type{});
     else filter_row(i, std::false_type{});
   });

@@ -32,6 +32,32 @@ inline void for_each_particle(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
   for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
 }
 
+/// f(i) for i in [0, n), one contiguous range per thread whose boundaries split the work given
+/// by a prefix sum (work[i] = prefix[i + 1] - prefix[i], e.g. a row's neighbour candidates)
+/// equally. Each item writes only its own outputs: the results do not depend on the split.
+template <class Index, class F>
+inline void for_each_by_work(std::ptrdiff_t n, const Index* prefix, F&& f) {
+#ifdef _OPENMP
+  if (n >= kSerialThreshold && omp_get_max_threads() > 1) {
+#pragma omp parallel
+    {
+      const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+      auto boundary = [&](int k) -> std::ptrdiff_t {
+        if (k <= 0) return 0;
+        if (k >= threads) return n;
+        const double target = static_cast<double>(prefix[n] - prefix[0]) * k / threads + prefix[0];
+        return std::lower_bound(prefix, prefix + n, target,
+                                [](Index a, double b) { return static_cast<double>(a) < b; }) - prefix;
+      };
+      const std::ptrdiff_t first = boundary(t), last = boundary(t + 1);
+      for (std::ptrdiff_t i = first; i < last; ++i) f(i);
+    }
+    return;
+  }
+#endif
+  for (std::ptrdiff_t i = 0; i < n; ++i) f(i);
+}
+
 /// Items per block of a BalancedRanges loop: the unit of its cost measurement and partition.
 constexpr std::ptrdiff_t kBalanceBlock = 128;
 
