@@ -1,18 +1,19 @@
 // SIMSAND's stress update for a block of points (the engine's stress step hands over
-// kBalanceBlock particles at a time, model.hpp). The return is the one of Simsand::substep
-// (simsand_return.cpp): elastic trial, then the backward-Euler Newton solve on (p', dlambda).
-// One return is a chain of dependent exp, log, sqrt and division latencies (about 300 cycles an
-// evaluation of M_p and M_pt) that keeps a core mostly idle; here the block's pending solves
-// are evaluated kLanes at a time, so the independent chains of several points overlap in the
-// pipeline. Each point goes through exactly the arithmetic of update_point, so the result is
-// the same to the last bit. A point that needs sub-steps, or whose Newton solve hands over to
-// the cutting plane, is done by update_point itself (rare: under 1 % of the updates).
+// kBalanceBlock particles at a time, model.hpp). The return is the one of Simsand::substep:
+// the resumable Newton solve of simsand_newton.hpp (elastic trial, then backward Euler on
+// (p', dlambda)). One evaluation of M_p and M_pt is a chain of dependent exp, log, sqrt and
+// division latencies (about 300 cycles) that keeps a core mostly idle; here the block's pending
+// solves are evaluated kLanes at a time, so the independent chains of several points overlap in
+// the pipeline. Each point goes through exactly the arithmetic of update_point, so the result
+// is the same to the last bit. A point that needs sub-steps, or whose Newton solve hands over
+// to the cutting plane, is done by update_point itself (rare: under 1 % of the updates).
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_newton.hpp"
 #include "simsand_strength.hpp"
 
 namespace sphsand {
@@ -54,104 +55,60 @@ void Simsand::radial_lanes(const Real* p, const Real* e, const Real* s3, Radial*
 
 void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
                            State* state) const {
-  struct Solve {  // one point's pending Newton solve (the names of Simsand::substep)
-    std::ptrdiff_t point;
-    Voigt6 s_trial;
-    Real p_trial, q_trial, s3, G, KA, e, eps_d, p, dl;
-    int iteration;
-  };
-  const Voigt6 I = identity_voigt();
-  std::array<Solve, kBalanceBlock> pending;
+  std::array<NewtonReturn, kBalanceBlock> pending;
+  std::array<std::ptrdiff_t, kBalanceBlock> point_of;
   std::array<bool, kBalanceBlock> by_point{};  // sub-steps or the fallback: update_point
   int n_pending = 0;
   auto finish = [&](std::ptrdiff_t k, const Voigt6& sig, Real e, Real eps_d) {
-    stress[k] = -sig;
+    stress[k] = -sig;  // back to the engine's convention, as update_point does
     state[k][0] = e;
     state[k][1] = eps_d;
   };
-  for (std::ptrdiff_t k = 0; k < n; ++k) {  // the trial states, as substep begins them
-    const Voigt6 sig = -stress[k];
+  for (std::ptrdiff_t k = 0; k < n; ++k) {  // the trial states (one sub-step: update_point's n_sub = 1)
     const Voigt6 deps = -strain_increment[k];
     if (deps.cwiseAbs().maxCoeff() > p_.max_substep_strain) {
       by_point[k] = true;
       continue;
     }
-    Real e = state[k][0];
-    const Real p_start = mean(sig);
-    const Moduli el = moduli(p_start, e);
-    const Real K = el.bulk, G = el.shear;
-    const Real dv = trace(deps);
-    e = std::min(std::max(e - (1.0 + e) * dv, p_.void_ratio_lower), p_.void_ratio_upper);
-    const Real p_trial = p_start + K * dv;
-    const Voigt6 s_trial = deviator(sig) + 2.0 * G * deviator(deps);
-    const Real J2 = 0.5 * contract(s_trial, s_trial);
-    const Real q_trial = std::sqrt(3.0 * J2);
-    if (p_trial <= p_.tension_cutoff) {  // the apex, as in substep
-      finish(k, p_.tension_cutoff * I, e, state[k][1] + q_trial / (3.0 * G));
+    NewtonReturn& r = pending[n_pending];
+    Voigt6 sig_out;
+    Real eps_d_out;
+    if (begin_return(r, -stress[k], deps, state[k][0], state[k][1], sig_out, eps_d_out)) {
+      finish(k, sig_out, r.void_ratio, eps_d_out);  // the apex
       continue;
     }
-    Real s3 = 0.0;
-    if (J2 > 1e-300)
-      s3 = std::clamp(1.5 * std::sqrt(3.0) * to_matrix(s_trial).determinant() / (J2 * std::sqrt(J2)),
-                      -1.0, 1.0);
-    pending[n_pending++] = {k, s_trial, p_trial, q_trial, s3, G, K * p_.dilatancy_constant,
-                            e, state[k][1], p_trial, 0.0, 0};
+    point_of[n_pending++] = k;
   }
-  constexpr int kNewtonIterations = 12;  // as in substep
-  const Real kp = p_.hardening_constant;
   while (n_pending > 0) {
     int kept = 0;
     for (int first = 0; first < n_pending; first += kLanes) {
       const int lanes = std::min(kLanes, n_pending - first);
       std::array<Real, kLanes> p, e, s3;
       for (int l = 0; l < kLanes; ++l) {  // short groups repeat their first point
-        const Solve& v = pending[first + (l < lanes ? l : 0)];
-        p[l] = v.p;
-        e[l] = v.e;
-        s3[l] = v.s3;
+        const NewtonReturn& r = pending[first + (l < lanes ? l : 0)];
+        p[l] = r.p;
+        e[l] = r.void_ratio;
+        s3[l] = r.s3;
       }
-      std::array<Radial, kLanes> radial_of;
-      radial_lanes(p.data(), e.data(), s3.data(), radial_of.data());
+      std::array<Radial, kLanes> strengths;
+      radial_lanes(p.data(), e.data(), s3.data(), strengths.data());
       for (int l = 0; l < lanes; ++l) {
-        Solve v = pending[first + l];
-        const Radial& r = radial_of[l];
-        const Real q = v.q_trial - 3.0 * v.G * v.dl;
-        const Real kappa = v.eps_d + v.dl, kk = kp + kappa;
-        const Real chi = kappa / kk, dchi = kp / (kk * kk);
-        const Real r2 = q - r.m_peak * chi * v.p;
-        const Real tol_f = p_.yield_tolerance * r.pe;
-        if (v.iteration == 0 && r2 <= tol_f) {  // elastic
-          finish(v.point, v.s_trial + v.p_trial * I, v.e, v.eps_d);
-          continue;
+        NewtonReturn& r = pending[first + l];
+        const std::ptrdiff_t k = point_of[first + l];
+        Voigt6 sig_out;
+        Real eps_d_out;
+        switch (advance(r, strengths[l], true, sig_out, eps_d_out)) {
+          case ReturnStep::done:
+            finish(k, sig_out, r.void_ratio, eps_d_out);
+            break;
+          case ReturnStep::failed:
+            by_point[k] = true;
+            break;
+          case ReturnStep::pending:  // slot kept <= first + l: already read
+            if (kept != first + l) pending[kept] = r;
+            point_of[kept++] = k;
+            break;
         }
-        const Real eta = q / r.pe;
-        const Real r1 = v.p - v.p_trial + v.dl * v.KA * (r.m_pt - eta);
-        if (std::abs(r2) <= tol_f && std::abs(r1) <= 1e-10 * r.pe) {
-          finish(v.point, v.s_trial * (q / v.q_trial) + v.p * I, v.e, kappa);
-          continue;
-        }
-        const Real deta_dp = (v.p > p_.min_pressure) ? -eta / r.pe : 0.0;
-        const Real j11 = 1.0 + v.dl * v.KA * (r.dm_pt_dp - deta_dp);
-        const Real j12 = v.KA * (r.m_pt - eta) + v.dl * v.KA * 3.0 * v.G / r.pe;
-        const Real j21 = -chi * (r.m_peak + v.p * r.dm_peak_dp);
-        const Real j22 = -3.0 * v.G - r.m_peak * v.p * dchi;
-        const Real det = j11 * j22 - j12 * j21;
-        if (!(std::abs(det) > 0.0)) {
-          by_point[v.point] = true;
-          continue;
-        }
-        v.p += (j12 * r2 - j22 * r1) / det;
-        v.dl += (j21 * r1 - j11 * r2) / det;
-        if (v.p <= p_.tension_cutoff) {  // the apex
-          finish(v.point, p_.tension_cutoff * I, v.e, v.eps_d + v.q_trial / (3.0 * v.G));
-          continue;
-        }
-        if (!(v.dl >= 0.0) || !(v.q_trial - 3.0 * v.G * v.dl >= 0.0) ||
-            ++v.iteration == kNewtonIterations) {
-          by_point[v.point] = true;
-          continue;
-        }
-        pending[kept++] = v;  // kept <= first + l: the slot is already read
       }
     }
     n_pending = kept;

@@ -6,6 +6,7 @@
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_newton.hpp"
 #include "simsand_strength.hpp"
 
 namespace sphsand {
@@ -36,80 +37,22 @@ void Simsand::add_phase_transformation(Radial& r, Real s3) const {
 }
 
 bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
-  const Voigt6 I = identity_voigt();
-  const Voigt6 sig_start = sig;
-  const Real e_start = e, eps_d_start = eps_d;
-  auto fallback = [&]() {  // the cutting plane takes the sub-step from its start
-    sig = sig_start;
-    e = e_start;
-    eps_d = eps_d_start;
-    return substep_cutting_plane(sig, deps, e, eps_d);
-  };
-  const Real p_start = mean(sig);
-  const Moduli el = moduli(p_start, e);  // explicit moduli: the state at the start of the step
-  const Real K = el.bulk, G = el.shear;
-  const Real dv = trace(deps);
-  e = std::min(std::max(e - (1.0 + e) * dv, p_.void_ratio_lower), p_.void_ratio_upper);
-  const Real p_trial = p_start + K * dv;
-  const Voigt6 s_trial = deviator(sig) + 2.0 * G * deviator(deps);
-  const Real J2 = 0.5 * contract(s_trial, s_trial);
-  const Real q_trial = std::sqrt(3.0 * J2);
-  auto to_apex = [&]() {  // tension cut-off: all the deviator goes, plastically
-    eps_d += q_trial / (3.0 * G);
-    sig = p_.tension_cutoff * I;
-  };
-  if (p_trial <= p_.tension_cutoff) {
-    to_apex();
-    return true;
+  NewtonReturn r;
+  Voigt6 sig_out;
+  Real eps_d_out;
+  if (!begin_return(r, sig, deps, e, eps_d, sig_out, eps_d_out)) {
+    for (;;) {
+      // M_pt only once the point is known to yield (an elastic point needs M_p alone)
+      Radial m = radial(r.p, r.void_ratio, r.s3, r.iteration > 0);
+      const ReturnStep step = advance(r, m, r.iteration > 0, sig_out, eps_d_out);
+      if (step == ReturnStep::done) break;
+      if (step == ReturnStep::failed) return substep_cutting_plane(sig, deps, e, eps_d);
+    }
   }
-  Real s3 = 0.0;
-  if (J2 > 1e-300)
-    s3 = std::clamp(1.5 * std::sqrt(3.0) * to_matrix(s_trial).determinant() / (J2 * std::sqrt(J2)),
-                    -1.0, 1.0);
-  const Real kp = p_.hardening_constant, KA = K * p_.dilatancy_constant;
-  // Newton on R1 = p' - p'_trial + dlambda K A_d (M_pt - q/p') = 0 (the volumetric part of the
-  // return) and R2 = f = q - H p' = 0, with q = q_trial - 3G dlambda, from the trial state.
-  // Quadratic convergence takes 2-4 iterations; a return that needs more or would cross the
-  // hydrostatic axis (q < 0) is handed to the cutting plane.
-  constexpr int kNewtonIterations = 12;
-  Real p = p_trial, dl = 0.0;
-  for (int it = 0; it < kNewtonIterations; ++it) {
-    Radial r = radial(p, e, s3, it > 0);
-    const Real q = q_trial - 3.0 * G * dl;
-    const Real kappa = eps_d + dl, k = kp + kappa;
-    const Real chi = kappa / k, dchi = kp / (k * k);
-    const Real r2 = q - r.m_peak * chi * p;
-    const Real tol_f = p_.yield_tolerance * r.pe;
-    if (it == 0) {
-      if (r2 <= tol_f) {  // elastic
-        sig = s_trial + p_trial * I;
-        return true;
-      }
-      add_phase_transformation(r, s3);
-    }
-    const Real eta = q / r.pe;
-    const Real r1 = p - p_trial + dl * KA * (r.m_pt - eta);
-    if (std::abs(r2) <= tol_f && std::abs(r1) <= 1e-10 * r.pe) {
-      sig = s_trial * (q / q_trial) + p * I;
-      eps_d = kappa;
-      return true;
-    }
-    const Real deta_dp = (p > p_.min_pressure) ? -eta / r.pe : 0.0;
-    const Real j11 = 1.0 + dl * KA * (r.dm_pt_dp - deta_dp);
-    const Real j12 = KA * (r.m_pt - eta) + dl * KA * 3.0 * G / r.pe;
-    const Real j21 = -chi * (r.m_peak + p * r.dm_peak_dp);
-    const Real j22 = -3.0 * G - r.m_peak * p * dchi;
-    const Real det = j11 * j22 - j12 * j21;
-    if (!(std::abs(det) > 0.0)) return fallback();
-    p += (j12 * r2 - j22 * r1) / det;
-    dl += (j21 * r1 - j11 * r2) / det;
-    if (p <= p_.tension_cutoff) {  // the return heads into tension: the apex (physics.md 1.4),
-      to_apex();                   // as the cutting plane of physics.md 1.3 does
-      return true;
-    }
-    if (!(dl >= 0.0) || !(q_trial - 3.0 * G * dl >= 0.0)) return fallback();
-  }
-  return fallback();
+  sig = sig_out;
+  e = r.void_ratio;
+  eps_d = eps_d_out;
+  return true;
 }
 
 void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const {

@@ -120,6 +120,28 @@ class Simsand final : public ModelBase<Simsand> {
   /// K and G at max(p', p_min) alone (the elastic predictor and the wave speed need no strength).
   struct Moduli { Real bulk, shear; };
   Moduli moduli(Real p, Real void_ratio) const;
+  /// One sub-step's backward-Euler return as a resumable Newton solve on (p', dlambda)
+  /// (simsand_return.cpp): begin_return() forms the elastic trial, advance() takes the
+  /// strengths at the current iterate and ends the solve or moves it to the next iterate.
+  /// substep() runs one solve to its end; update_block() runs a block's solves four at a time.
+  struct NewtonReturn {  // no initialisers: begin_return sets every member (update_block
+                         // keeps 128 of them on the stack, and zeroing them cost 3 % of a step)
+    Voigt6 s_trial;                 ///< trial deviator
+    Real p_trial, q_trial, s3;      ///< trial p', q and Lode S3 (kept by the return)
+    Real shear, bulk_dilatancy;     ///< G and K A_d at the start of the sub-step
+    Real void_ratio, eps_d_start;   ///< e after the sub-step's volumetric strain; eps_d
+    Real p, dl;                     ///< the iterate (p', dlambda)
+    int iteration;
+  };
+  enum class ReturnStep { pending, done, failed };
+  /// The trial state of the sub-step deps from (sig, e, eps_d). Returns true when the trial is
+  /// in tension: the point is then at the apex, in (sig, eps_d), and there is nothing to solve.
+  bool begin_return(NewtonReturn& r, const Voigt6& sig, const Voigt6& deps, Real e, Real eps_d,
+                    Voigt6& sig_out, Real& eps_d_out) const;
+  /// One Newton step with m = radial(r.p, r.void_ratio, r.s3, with_pt) (M_pt added here when
+  /// needed). done: the stress and eps_d are in (sig_out, eps_d_out); failed: the cutting
+  /// plane takes the sub-step.
+  ReturnStep advance(NewtonReturn& r, Radial& m, bool with_pt, Voigt6& sig_out, Real& eps_d_out) const;
   /// One sub-step; returns false when the return did not converge (the caller sub-steps).
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
   /// The same sub-step by the cutting plane refined to backward Euler (the fallback).
