@@ -233,7 +233,7 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
         stress[i] = -sig
         de[i] = rng.uniform(-1e-4, 1e-4, size=6) * rng.choice([1e-3, 0.1, 1.0, 1.0, 5.0])
         state[i, :2] = e, eps_d
-    block_stress, block_state = toyoura.update_many(stress, de, state)
+    block_stress, block_state = toyoura.update_many(stress, de, state)  # 3000 rows, 24 blocks
     kinds = {"elastic": 0, "plastic": 0, "apex": 0}
     for i in range(n):
         s, st = toyoura.update(stress[i], de[i], list(state[i]))

@@ -55,6 +55,12 @@ void Simsand::radial_lanes(const Real* p, const Real* e, const Real* s3, Radial*
 
 void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
                            State* state) const {
+  if (n > kBalanceBlock) {  // the work arrays below hold one block
+    update_block(kBalanceBlock, stress, strain_increment, state);
+    update_block(n - kBalanceBlock, stress + kBalanceBlock, strain_increment + kBalanceBlock,
+                 state + kBalanceBlock);
+    return;
+  }
   std::array<NewtonReturn, kBalanceBlock> pending;
   std::array<std::ptrdiff_t, kBalanceBlock> point_of;
   std::array<bool, kBalanceBlock> by_point{};  // sub-steps or the fallback: update_point

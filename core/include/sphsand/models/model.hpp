@@ -19,7 +19,6 @@
 // written by one thread once a step).
 #pragma once
 
-#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,11 +70,11 @@ class ModelBase : public ConstitutiveModel {
   }
   void update_many(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
                    State* state) const override {
-    for (std::ptrdiff_t a = 0; a < n; a += kBalanceBlock)
-      self().update_block(std::min(n - a, kBalanceBlock), stress + a, strain_increment + a, state + a);
+    self().update_block(n, stress, strain_increment, state);
   }
-  /// The constitutive update of n points (a block of the stress step); a model may replace it
-  /// with one that interleaves the points' work, with the same result for each point.
+  /// The constitutive update of n points (the stress step hands over a block of kBalanceBlock);
+  /// a model may replace it with one that interleaves the points' work, with the same result
+  /// for each point, and must accept any n.
   void update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
                     State* state) const {
     for (std::ptrdiff_t k = 0; k < n; ++k) self().update_point(stress[k], strain_increment[k], state[k]);
