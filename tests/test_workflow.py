@@ -145,3 +145,31 @@ def test_study_variants_combine_into_a_convergence_table(tmp_path):
     ref = df[df["variant"] == df["reference"]]
     assert np.allclose(ref["deviation"], 0.0)
     assert json.loads(ds.attrs["missing_points"]) == []
+
+
+def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
+    """`python -m sphsand status STUDY.yaml` reads the workflow's layout: a record in runs/ is
+    done (with its wall time), a checkpoint in checkpoints/ is in progress (with the simulated
+    time and the wall time so far), anything else is pending."""
+    from sphsand import Simulation, checkpoint
+    from sphsand.cli import main
+    from sphsand.study import grid_scene, load_study, run_point, status
+
+    study_file = tmp_path / "tiny.yaml"
+    study_file.write_text(yaml.safe_dump({**TINY, "scene": {**TINY["scene"], "run": {
+        "t_end": 0.02, "geostatic": {"max_time": 0.2}}}}))
+    study = load_study(study_file, schema=ROOT / "workflow/schemas/study.schema.yaml")
+    results = tmp_path / "results"
+    run_point(study, 0.5, 0.75, results / "runs" / "a0.5_e0.75.nc")
+    sim = Simulation(grid_scene(study, 1.0, 1.05))
+    for _ in range(3):
+        sim.step()
+    checkpoint.save(results / "checkpoints" / "a1_e1.05.npz", sim, {"wall_time": 12.5})
+    rows = {r["point"]: r for r in status(study, results)}
+    assert rows["a0.5_e0.75"]["state"] == "done" and rows["a0.5_e0.75"]["wall_time"] > 0
+    assert rows["a1_e1.05"]["state"] == "checkpointed"
+    assert rows["a1_e1.05"]["steps"] == 3 and rows["a1_e1.05"]["wall_time"] == 12.5
+    assert rows["a1_e0.75"]["state"] == rows["a0.5_e1.05"]["state"] == "pending"
+    assert main(["status", str(study_file), "--results", str(results)]) == 0
+    out = capsys.readouterr().out
+    assert "1 of 4 done" in out and "1 checkpointed (12 s so far)" in out

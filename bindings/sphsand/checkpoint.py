@@ -63,6 +63,19 @@ def save(path: str | Path, sim, runner_state: dict) -> Path:
     return path
 
 
+def peek(path: str | Path) -> dict | None:
+    """Progress recorded in a checkpoint, without building a simulation: simulated time, steps,
+    the wall time spent so far and the fingerprint; None when missing or unreadable."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            meta = json.loads(str(data["meta"]))
+        t, _, _, steps = meta["clock"]
+        return {"time": float(t), "steps": int(steps), "wall_time": float(meta["runner"].get("wall_time", 0.0)),
+                "fingerprint": meta.get("fingerprint")}
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError):
+        return None
+
+
 def load(path: str | Path, sim) -> dict | None:
     """Restores `sim` (freshly built from the same scene) from the checkpoint and returns the
     runner state, or returns None (sim untouched) when there is no usable checkpoint: missing,

@@ -1,4 +1,5 @@
-"""Command line: ``python -m sphsand run SCENE.yaml --out run.nc``.
+"""Command line: ``python -m sphsand run SCENE.yaml --out run.nc``; ``python -m sphsand status
+STUDY.yaml`` for where a study's runs stand.
 
 Exit status: 0 run finished, 1 the run failed a guard (the record is written, marked failed),
 2 the scene is invalid (nothing is written), 143 terminated by SIGTERM (a checkpoint is written;
@@ -28,6 +29,32 @@ def _progress(every_seconds: float = 5.0):
     return report
 
 
+def _status(study_path: str, results: str | None) -> int:
+    from . import ConfigError
+    from .study import load_study, status
+
+    try:
+        study = load_study(study_path)
+    except ConfigError as exc:
+        print(f"sphsand: invalid study: {exc}", file=sys.stderr)
+        return 2
+    rows = status(study, results or f"results/{study['name']}")
+    for r in rows:
+        if r["state"] == "done":
+            detail = (f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  runout {r['runout']:.3f}  "
+                      f"height {r['height']:.3f}  ({r['stop_reason']})")
+        elif r["state"] == "checkpointed":
+            detail = f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  at t = {r['time']:.3f} s"
+        else:
+            detail = ""
+        print(f"{r['point']:<28} {r['state']:<13} {detail}".rstrip())
+    done = [r for r in rows if r["state"] == "done"]
+    started = [r for r in rows if r["state"] == "checkpointed"]
+    print(f"{len(done)} of {len(rows)} done ({sum(r['wall_time'] for r in done):.0f} s of run wall time), "
+          f"{len(started)} checkpointed ({sum(r['wall_time'] for r in started):.0f} s so far)")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="sphsand", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -43,11 +70,17 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("--quiet", action="store_true")
     p_check = sub.add_parser("check", help="validate a scene and print the resolved config")
     p_check.add_argument("scene")
+    p_status = sub.add_parser("status", help="where a study's runs stand: done, checkpointed or pending")
+    p_status.add_argument("study", help="study YAML file")
+    p_status.add_argument("--results", default=None, help="the study's results folder (default: results/<name>)")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.WARNING if getattr(args, "quiet", False) else logging.INFO,
                         format="%(asctime)s %(levelname)s %(message)s", stream=sys.stderr)
 
     from . import ConfigError, io, record, resolve, runner
+
+    if args.command == "status":
+        return _status(args.study, args.results)
 
     try:
         scene = resolve(args.scene)

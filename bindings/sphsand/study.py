@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, io, record, runner
+from . import _core, __version__, checkpoint, io, record, runner
 from .config import ConfigError, fill_defaults, read_yaml, validate
 from .resolve import resolve
 from .scenes import lube_height, lube_runout
@@ -138,6 +138,31 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     if checkpoint:
         Path(checkpoint).unlink(missing_ok=True)
     return ds
+
+
+def status(study: dict, results: str | Path) -> list[dict]:
+    """Where a study's runs stand, per grid point (in grid order): `done` with the record's
+    steps, wall time, runout and height; `checkpointed` with the simulated time, steps and wall
+    time of its checkpoint so far (the workflow's layout: runs/<label>.nc, checkpoints/<label>.npz
+    under `results`); or `pending`."""
+    results = Path(results)
+    rows = []
+    for label in grid_points(study):
+        record_path, checkpoint_path = results / "runs" / f"{label}.nc", results / "checkpoints" / f"{label}.npz"
+        row = {"point": label, "state": "pending"}
+        if record_path.is_file():
+            with xr.open_dataset(record_path) as ds:
+                row.update(state="done", steps=int(ds.attrs["steps"]), wall_time=float(ds.attrs["wall_time"]),
+                           runout=float(np.asarray(ds.runout_final).ravel()[0]),
+                           height=float(np.asarray(ds.height_final).ravel()[0]),
+                           stop_reason=str(ds.attrs.get("stop_reason")))
+        else:
+            progress = checkpoint.peek(checkpoint_path) if checkpoint_path.is_file() else None
+            if progress is not None:
+                row.update(state="checkpointed", time=progress["time"], steps=progress["steps"],
+                           wall_time=progress["wall_time"])
+        rows.append(row)
+    return rows
 
 
 def _series_on_grid(ds: xr.Dataset, name: str, t: np.ndarray) -> np.ndarray:
