@@ -14,44 +14,12 @@
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
 #include "simsand_newton.hpp"
-#include "simsand_strength.hpp"
 
 namespace sphsand {
 
 namespace {
 constexpr int kLanes = 4;
 }  // namespace
-
-void Simsand::radial_lanes(const Real* p, const Real* e, const Real* s3, Radial* out) const {
-  // radial(p, e, s3, true) for kLanes points: every stage a loop over the lanes, so that the
-  // lanes' independent calls follow one another
-  std::array<Real, kLanes> pe, pr_xi, e_c, log_ratio;
-  std::array<Real, 2 * kLanes> tan_phi, lode;  // M_p of the lanes, then M_pt
-  for (int l = 0; l < kLanes; ++l) pe[l] = std::max(p[l], p_.min_pressure);
-  for (int l = 0; l < kLanes; ++l) pr_xi[l] = std::exp(p_.csl_xi * std::log(pe[l] * inv_atmospheric_));
-  for (int l = 0; l < kLanes; ++l) e_c[l] = p_.void_ratio_ref - p_.csl_lambda * pr_xi[l];
-  for (int l = 0; l < kLanes; ++l) log_ratio[l] = std::log(e_c[l] / e[l]);
-  for (int l = 0; l < kLanes; ++l) {
-    tan_phi[l] = std::exp(p_.interlocking_peak * log_ratio[l]) * tan_mu_;
-    tan_phi[kLanes + l] = std::exp(-p_.interlocking_pt * log_ratio[l]) * tan_mu_;
-    lode[l] = s3[l];
-    lode[kLanes + l] = s3[l];
-  }
-  std::array<LodeStrength, 2 * kLanes> m;
-  for (int k = 0; k < 2 * kLanes; ++k) m[k] = lode_scaled_strength(tan_phi[k], lode[k]);
-  for (int l = 0; l < kLanes; ++l) {
-    Radial& r = out[l];
-    r.pe = pe[l];
-    r.e_c = e_c[l];
-    r.log_ratio = log_ratio[l];
-    r.dlog_dp = (p[l] > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi[l] / (pe[l] * e_c[l]) : 0.0;
-    r.m_peak = m[l].m;
-    r.dm_peak_dp = m[l].dm_dtan * p_.interlocking_peak * tan_phi[l] * r.dlog_dp;
-    r.dm_peak_ds3 = m[l].dm_ds3;
-    r.m_pt = m[kLanes + l].m;
-    r.dm_pt_dp = -m[kLanes + l].dm_dtan * p_.interlocking_pt * tan_phi[kLanes + l] * r.dlog_dp;
-  }
-}
 
 void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
                            State* state) const {
@@ -97,7 +65,7 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
         s3[l] = r.s3;
       }
       std::array<Radial, kLanes> strengths;
-      radial_lanes(p.data(), e.data(), s3.data(), strengths.data());
+      radial_stages<kLanes, true>(p.data(), e.data(), s3.data(), strengths.data());
       for (int l = 0; l < lanes; ++l) {
         NewtonReturn& r = pending[first + l];
         const std::ptrdiff_t k = point_of[first + l];

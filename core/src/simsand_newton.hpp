@@ -5,12 +5,52 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_strength.hpp"
 
 namespace sphsand {
+
+inline void Simsand::set_phase_transformation(Radial& r, const LodeStrength& pt, Real tan_pt) const {
+  r.m_pt = pt.m;
+  r.dm_pt_dp = -pt.dm_dtan * p_.interlocking_pt * tan_pt * r.dlog_dp;
+}
+
+template <int N, bool WithPt>
+inline void Simsand::radial_stages(const Real* p, const Real* e, const Real* s3, Radial* out) const {
+  std::array<Real, N> pe, pr_xi, e_c, log_ratio;
+  std::array<Real, 2 * N> tan_phi, lode;  // M_p of the points, then M_pt
+  constexpr int n_strengths = WithPt ? 2 * N : N;
+  for (int l = 0; l < N; ++l) pe[l] = std::max(p[l], p_.min_pressure);
+  for (int l = 0; l < N; ++l) pr_xi[l] = std::exp(p_.csl_xi * std::log(pe[l] * inv_atmospheric_));
+  for (int l = 0; l < N; ++l) e_c[l] = p_.void_ratio_ref - p_.csl_lambda * pr_xi[l];
+  for (int l = 0; l < N; ++l) log_ratio[l] = std::log(e_c[l] / e[l]);
+  for (int l = 0; l < N; ++l) {
+    tan_phi[l] = std::exp(p_.interlocking_peak * log_ratio[l]) * tan_mu_;
+    lode[l] = s3[l];
+    if constexpr (WithPt) {
+      tan_phi[N + l] = std::exp(-p_.interlocking_pt * log_ratio[l]) * tan_mu_;
+      lode[N + l] = s3[l];
+    }
+  }
+  std::array<LodeStrength, 2 * N> m;
+  for (int k = 0; k < n_strengths; ++k) m[k] = lode_scaled_strength(tan_phi[k], lode[k]);
+  for (int l = 0; l < N; ++l) {
+    Radial& r = out[l];
+    r.pe = pe[l];
+    r.e_c = e_c[l];
+    r.log_ratio = log_ratio[l];
+    // d ln(e_c / e) / dp' (zero below the stiffness floor, where e_c is evaluated at p_min)
+    r.dlog_dp = (p[l] > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi[l] / (pe[l] * e_c[l]) : 0.0;
+    r.m_peak = m[l].m;
+    r.dm_peak_dp = m[l].dm_dtan * p_.interlocking_peak * tan_phi[l] * r.dlog_dp;
+    r.dm_peak_ds3 = m[l].dm_ds3;
+    if constexpr (WithPt) set_phase_transformation(r, m[N + l], tan_phi[N + l]);
+  }
+}
 
 // always_inline: GCC kept this one out of line in update_block's trial loop (3 % of a step)
 __attribute__((always_inline)) inline bool Simsand::begin_return(

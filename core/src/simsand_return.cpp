@@ -7,33 +7,19 @@
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
 #include "simsand_newton.hpp"
-#include "simsand_strength.hpp"
 
 namespace sphsand {
 
 Simsand::Radial Simsand::radial(Real p, Real e, Real s3, bool with_pt) const {
   Radial r{};
-  r.pe = std::max(p, p_.min_pressure);
-  const Real pr_xi = std::exp(p_.csl_xi * std::log(r.pe * inv_atmospheric_));
-  const Real e_c = p_.void_ratio_ref - p_.csl_lambda * pr_xi;
-  r.e_c = e_c;
-  r.log_ratio = std::log(e_c / e);
-  // d ln(e_c / e) / dp' (zero below the stiffness floor, where e_c is evaluated at p_min)
-  r.dlog_dp = (p > p_.min_pressure) ? -p_.csl_lambda * p_.csl_xi * pr_xi / (r.pe * e_c) : 0.0;
-  const Real tan_p = std::exp(p_.interlocking_peak * r.log_ratio) * tan_mu_;
-  const LodeStrength peak = lode_scaled_strength(tan_p, s3);
-  r.m_peak = peak.m;
-  r.dm_peak_dp = peak.dm_dtan * p_.interlocking_peak * tan_p * r.dlog_dp;
-  r.dm_peak_ds3 = peak.dm_ds3;
-  if (with_pt) add_phase_transformation(r, s3);  // independent of M_p: the two overlap
+  if (with_pt) radial_stages<1, true>(&p, &e, &s3, &r);
+  else radial_stages<1, false>(&p, &e, &s3, &r);
   return r;
 }
 
 void Simsand::add_phase_transformation(Radial& r, Real s3) const {
   const Real tan_pt = std::exp(-p_.interlocking_pt * r.log_ratio) * tan_mu_;
-  const LodeStrength pt = lode_scaled_strength(tan_pt, s3);
-  r.m_pt = pt.m;
-  r.dm_pt_dp = -pt.dm_dtan * p_.interlocking_pt * tan_pt * r.dlog_dp;
+  set_phase_transformation(r, lode_scaled_strength(tan_pt, s3), tan_pt);
 }
 
 bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {

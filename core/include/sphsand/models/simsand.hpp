@@ -34,6 +34,8 @@
 
 namespace sphsand {
 
+struct LodeStrength;  // simsand_strength.hpp
+
 struct SimsandParams {
   Real bulk_modulus_ref = 130;       ///< K0, dimensionless
   Real poisson_ratio = 0.2;          ///< nu
@@ -100,8 +102,13 @@ class Simsand final : public ModelBase<Simsand> {
   };
   Radial radial(Real p, Real void_ratio, Real s3, bool with_pt) const;
   void add_phase_transformation(Radial& r, Real s3) const;
-  /// radial(p[l], e[l], s3[l], true) for four points at once (simsand_block.cpp).
-  void radial_lanes(const Real* p, const Real* e, const Real* s3, Radial* out) const;
+  /// M_pt and dM_pt/dp' into r from the strength at tan(phi_pt) (simsand_newton.hpp).
+  void set_phase_transformation(Radial& r, const LodeStrength& pt, Real tan_pt) const;
+  /// radial() of N points at once, every stage a loop over the points so that their
+  /// independent exp/log/sqrt chains overlap (simsand_newton.hpp): radial() is N = 1, the
+  /// block update N = 4; M_pt with WithPt.
+  template <int N, bool WithPt>
+  void radial_stages(const Real* p, const Real* e, const Real* s3, Radial* out) const;
   /// One state, evaluated in stages that share the invariants and the pow/exp calls: the yield
   /// function first (all an elastic point needs), then df/dsigma' and dg/dsigma' on demand.
   struct Full {
