@@ -15,15 +15,13 @@ partial set is never left behind). README, Known limitations, quotes the figures
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from sphsand import _core, record, resolve, runner
+from sphsand import _core, io, record, resolve, runner
 
 
 def column(a: float, spacing: float, e0: float, sort_interval: int) -> dict:
@@ -73,10 +71,7 @@ def main(argv=None) -> int:
             print(f"e0 = {e0:.2f}, sort {sort_interval:>3}: runout {r['runout']:.3f}, height {r['height']:.3f}, "
                   f"deposit area {r['area_ratio']:.3f}, mean e {r['void_ratio_mean']:.3f} ({r['wall_time_s']:.0f} s)",
                   flush=True)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.out.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"command": " ".join(sys.argv), "runs": rows}, indent=1))
-    os.replace(tmp, args.out)
+    io.write_json({"command": " ".join(sys.argv), "runs": rows}, args.out)
     return 0
 
 

@@ -16,15 +16,13 @@ README (*The speed-accuracy trade*, 2D against the 3D slab) quotes the figures.
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from sphsand import _core, record, resolve, runner
+from sphsand import _core, io, record, resolve, runner
 
 LEDGER = ("work_internal", "work_viscous", "work_friction", "work_wall", "work_contact")
 
@@ -72,10 +70,7 @@ def main(argv=None) -> int:
         print(f"{label}: {r['particles']} particles, runout {r['runout']:.3f}, height {r['height']:.3f}; "
               + ", ".join(f"{k[5:]} {100 * r[k]:.1f} %" for k in LEDGER) + f" ({r['wall_time_s']:.0f} s)",
               flush=True)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.out.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"command": " ".join(sys.argv), "runs": rows}, indent=1))
-    os.replace(tmp, args.out)
+    io.write_json({"command": " ".join(sys.argv), "runs": rows}, args.out)
     return 0
 
 

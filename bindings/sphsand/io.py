@@ -4,6 +4,7 @@ job never leaves a corrupt or half-written file."""
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import tempfile
 from pathlib import Path
@@ -33,6 +34,14 @@ def atomic_target(path: str | Path):
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def write_json(payload, path: str | Path) -> Path:
+    """Writes `payload` as indented JSON, atomically (atomic_target)."""
+    with atomic_target(path) as (fd, _):
+        with os.fdopen(fd, "w") as fh:
+            json.dump(payload, fh, indent=1)
+    return Path(path)
 
 
 def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
