@@ -21,6 +21,7 @@ add_library(sphsand_core STATIC
   core/src/neighbours.cpp
   core/src/walls.cpp
   core/src/simulation.cpp
+  core/src/simulation_rates.cpp
   core/src/simsand.cpp
   core/src/simsand_return.cpp
   core/src/simsand_block.cpp
