@@ -2,6 +2,8 @@
 // Particle fields are NumPy views of the engine's storage (no copy), kept alive by the object.
 #include <Python.h>
 
+#include <utility>
+
 #include "convert.hpp"
 #include "register.hpp"
 #include "sphsand/simulation.hpp"
@@ -9,6 +11,21 @@
 namespace sphsand::bind {
 
 namespace {
+
+/// The energy ledger's terms and the step's phases by the names Python sees (one list each, for
+/// both directions of the conversion).
+constexpr std::pair<const char*, Real EnergyLedger::*> kLedgerTerms[] = {
+    {"internal", &EnergyLedger::internal}, {"stress", &EnergyLedger::stress},
+    {"viscous", &EnergyLedger::viscous},   {"friction", &EnergyLedger::friction},
+    {"damping", &EnergyLedger::damping},   {"wall", &EnergyLedger::wall},
+    {"contact", &EnergyLedger::contact}};
+constexpr std::pair<const char*, double PhaseTimes::*> kPhases[] = {
+    {"neighbours", &PhaseTimes::neighbours},
+    {"neighbour_rebuild", &PhaseTimes::neighbour_rebuild},
+    {"forces", &PhaseTimes::forces},
+    {"velocity_gradient", &PhaseTimes::velocity_gradient},
+    {"stress_update", &PhaseTimes::stress_update},
+    {"integration", &PhaseTimes::integration}};
 
 template <class M>
 py::array view(M& m, std::ptrdiff_t rows, py::handle owner) {
@@ -91,26 +108,13 @@ void register_dim(py::module_& m, const char* name) {
       .def("kinetic_energy", &Sim::kinetic_energy)
       .def("potential_energy", &Sim::potential_energy)
       .def("ledger", [](const Sim& s) {
-        const auto& l = s.ledger();
         py::dict d;
-        d["internal"] = l.internal;
-        d["stress"] = l.stress;
-        d["viscous"] = l.viscous;
-        d["friction"] = l.friction;
-        d["damping"] = l.damping;
-        d["wall"] = l.wall;
-        d["contact"] = l.contact;
+        for (const auto& [name, member] : kLedgerTerms) d[name] = s.ledger().*member;
         return d;
       })
       .def("set_ledger", [](Sim& s, const py::dict& d) {
         EnergyLedger l;
-        l.internal = num(d, "internal");
-        l.stress = num(d, "stress");
-        l.viscous = num(d, "viscous");
-        l.friction = num(d, "friction");
-        l.damping = num(d, "damping");
-        l.wall = num(d, "wall");
-        l.contact = num(d, "contact");
+        for (const auto& [name, member] : kLedgerTerms) l.*member = num(d, name);
         s.set_ledger(l);
       })
       .def("clock", [](const Sim& s) {
@@ -124,15 +128,9 @@ void register_dim(py::module_& m, const char* name) {
       .def("zero_velocities", &Sim::zero_velocities)
       .def("set_damping", &Sim::set_damping)
       .def("phase_times", [](const Sim& s) {
-        const auto& t = s.phase_times();
         py::dict d;
-        d["neighbours"] = t.neighbours;
-        d["neighbour_rebuild"] = t.neighbour_rebuild;
-        d["forces"] = t.forces;
-        d["velocity_gradient"] = t.velocity_gradient;
-        d["stress_update"] = t.stress_update;
-        d["integration"] = t.integration;
-        d["steps"] = t.steps;
+        for (const auto& [name, member] : kPhases) d[name] = s.phase_times().*member;
+        d["steps"] = s.phase_times().steps;
         return d;
       })
       .def("reset_phase_times", &Sim::reset_phase_times)
