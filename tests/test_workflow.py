@@ -165,11 +165,18 @@ def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
     for _ in range(3):
         sim.step()
     checkpoint.save(results / "checkpoints" / "a1_e1.05.npz", sim, {"wall_time": 12.5})
+    (results / "benchmarks").mkdir()
+    (results / "benchmarks" / "a0.5_e0.75.tsv").write_text(
+        "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+        "2351.52\t0:39:11\t100.50\t190.92\t72.67\t81.90\t5.87\t3.75\t50.34\t1184.03\n")
     rows = {r["point"]: r for r in status(study, results)}
     assert rows["a0.5_e0.75"]["state"] == "done" and rows["a0.5_e0.75"]["wall_time"] > 0
+    assert rows["a0.5_e0.75"]["cpu_time"] == 1184.03 and rows["a0.5_e0.75"]["piece_wall_time"] == 2351.52
+    assert "cpu_time" not in rows["a1_e1.05"]
     assert rows["a1_e1.05"]["state"] == "checkpointed"
     assert rows["a1_e1.05"]["steps"] == 3 and rows["a1_e1.05"]["wall_time"] == 12.5
     assert rows["a1_e0.75"]["state"] == rows["a0.5_e1.05"]["state"] == "pending"
     assert main(["status", str(study_file), "--results", str(results)]) == 0
     out = capsys.readouterr().out
     assert "1 of 4 done" in out and "1 checkpointed (12 s so far)" in out
+    assert "cpu 1184 s of 2352 s" in out

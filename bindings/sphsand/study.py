@@ -140,11 +140,29 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     return ds
 
 
+def _benchmark(path: Path) -> dict:
+    """CPU and wall seconds from a Snakemake benchmark file (columns `s` and `cpu_time`; its
+    last row), or nothing when there is none."""
+    if not path.is_file():
+        return {}
+    lines = path.read_text().strip().splitlines()
+    if len(lines) < 2:
+        return {}
+    row = dict(zip(lines[0].split("\t"), lines[-1].split("\t")))
+    try:
+        return {"cpu_time": float(row["cpu_time"]), "piece_wall_time": float(row["s"])}
+    except (KeyError, ValueError):
+        return {}
+
+
 def status(study: dict, results: str | Path) -> list[dict]:
     """Where a study's runs stand, per grid point (in grid order): `done` with the record's
     steps, wall time, runout and height; `checkpointed` with the simulated time, steps and wall
     time of its checkpoint so far (the workflow's layout: runs/<label>.nc, checkpoints/<label>.npz
-    under `results`); or `pending`."""
+    under `results`); or `pending`. A done point with a Snakemake benchmark (benchmarks/<label>.tsv)
+    also gets `cpu_time` and `piece_wall_time`, the CPU and wall seconds of the job that finished
+    it (the last piece when the run resumed from a checkpoint): CPU below wall time means the run
+    shared its core, so its wall time is an upper bound."""
     results = Path(results)
     rows = []
     for label in grid_points(study):
@@ -156,6 +174,7 @@ def status(study: dict, results: str | Path) -> list[dict]:
                            runout=float(np.asarray(ds.runout_final).ravel()[0]),
                            height=float(np.asarray(ds.height_final).ravel()[0]),
                            stop_reason=str(ds.attrs.get("stop_reason")))
+            row.update(_benchmark(results / "benchmarks" / f"{label}.tsv"))
         else:
             progress = checkpoint.peek(checkpoint_path) if checkpoint_path.is_file() else None
             if progress is not None:
