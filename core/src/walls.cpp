@@ -1,4 +1,4 @@
-// Wall geometry (see walls.hpp); the per-step fill lives with the integrator (simulation.cpp).
+// Wall geometry (see walls.hpp); the per-step fill lives with the integrator (simulation_rates.cpp).
 #include "sphsand/walls.hpp"
 
 #include <cmath>
