@@ -172,7 +172,7 @@ def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
     rows = {r["point"]: r for r in status(study, results)}
     assert rows["a0.5_e0.75"]["state"] == "done" and rows["a0.5_e0.75"]["wall_time"] > 0
     assert rows["a0.5_e0.75"]["cpu_time"] == 1184.03 and rows["a0.5_e0.75"]["piece_wall_time"] == 2351.52
-    assert "cpu_time" not in rows["a1_e1.05"]
+    assert rows["a0.5_e0.75"]["resumed"] is False and "cpu_time" not in rows["a1_e1.05"]
     assert rows["a1_e1.05"]["state"] == "checkpointed"
     assert rows["a1_e1.05"]["steps"] == 3 and rows["a1_e1.05"]["wall_time"] == 12.5
     assert rows["a1_e0.75"]["state"] == rows["a0.5_e1.05"]["state"] == "pending"

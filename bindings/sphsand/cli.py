@@ -44,9 +44,8 @@ def _status(study_path: str, results: str | None) -> int:
             detail = (f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  runout {r['runout']:.3f}  "
                       f"height {r['height']:.3f}  ({r['stop_reason']})")
             if "cpu_time" in r:
-                resumed = r["piece_wall_time"] < r["wall_time"] - max(5.0, 0.02 * r["wall_time"])
                 detail += (f"  cpu {r['cpu_time']:.0f} s of {r['piece_wall_time']:.0f} s"
-                           f"{' (last piece)' if resumed else ''}")
+                           f"{' (last piece)' if r['resumed'] else ''}")
         elif r["state"] == "checkpointed":
             detail = f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  at t = {r['time']:.3f} s"
         else:

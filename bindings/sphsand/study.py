@@ -140,6 +140,14 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     return ds
 
 
+def point_paths(results: str | Path, label: str) -> dict[str, str]:
+    """The workflow's files of one grid point under `results` (Snakefile rules and `status` both
+    use this): its record, checkpoint, Snakemake benchmark and log. With label "{point}" the
+    values are the rules' wildcard patterns."""
+    return {"record": f"{results}/runs/{label}.nc", "checkpoint": f"{results}/checkpoints/{label}.npz",
+            "benchmark": f"{results}/benchmarks/{label}.tsv", "log": f"{results}/logs/{label}.log"}
+
+
 def _benchmark(path: Path) -> dict:
     """CPU and wall seconds from a Snakemake benchmark file (columns `s` and `cpu_time`; its
     last row), or nothing when there is none."""
@@ -161,22 +169,23 @@ def status(study: dict, results: str | Path) -> list[dict]:
     time of its checkpoint so far (the workflow's layout: runs/<label>.nc, checkpoints/<label>.npz
     under `results`); or `pending`. A done point with a Snakemake benchmark (benchmarks/<label>.tsv)
     also gets `cpu_time` and `piece_wall_time`, the CPU and wall seconds of the job that finished
-    it (the last piece when the run resumed from a checkpoint): CPU below wall time means the run
-    shared its core, so its wall time is an upper bound."""
-    results = Path(results)
+    it, and `resumed` when that job was only the last piece of a run resumed from a checkpoint:
+    CPU below wall time means the job shared its core, so its wall time is an upper bound."""
     rows = []
     for label in grid_points(study):
-        record_path, checkpoint_path = results / "runs" / f"{label}.nc", results / "checkpoints" / f"{label}.npz"
+        paths = point_paths(results, label)
         row = {"point": label, "state": "pending"}
-        if record_path.is_file():
-            with xr.open_dataset(record_path) as ds:
+        if Path(paths["record"]).is_file():
+            with xr.open_dataset(paths["record"]) as ds:
                 row.update(state="done", steps=int(ds.attrs["steps"]), wall_time=float(ds.attrs["wall_time"]),
                            runout=float(np.asarray(ds.runout_final).ravel()[0]),
                            height=float(np.asarray(ds.height_final).ravel()[0]),
                            stop_reason=str(ds.attrs.get("stop_reason")))
-            row.update(_benchmark(results / "benchmarks" / f"{label}.tsv"))
+            row.update(_benchmark(Path(paths["benchmark"])))
+            if "piece_wall_time" in row:
+                row["resumed"] = row["piece_wall_time"] < row["wall_time"] - max(5.0, 0.02 * row["wall_time"])
         else:
-            progress = checkpoint.peek(checkpoint_path) if checkpoint_path.is_file() else None
+            progress = checkpoint.peek(paths["checkpoint"])
             if progress is not None:
                 row.update(state="checkpointed", time=progress["time"], steps=progress["steps"],
                            wall_time=progress["wall_time"])

@@ -2,7 +2,7 @@
 # per-run metadata and the Lube et al. (2005) predictions; failed points are listed, not dropped.
 rule combine:
     input:
-        expand(f"{RESULTS}/runs/{{point}}.nc", point=sorted(POINTS)),
+        RUNS,
     output:
         report(f"{RESULTS}/collapse.nc", category="Data", caption="../report/collapse.rst"),
     log:

@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 
 import sphsand
 from sphsand import ConfigError
-from sphsand.study import grid_points, load_study
+from sphsand.study import grid_points, load_study, point_paths
 
 try:
     STUDY = load_study(config, schema=os.path.join(workflow.basedir, "workflow/schemas/study.schema.yaml"))
@@ -15,5 +15,7 @@ except ConfigError as exc:
     raise WorkflowError(f"invalid study: {exc}") from None
 RESULTS = f"results/{STUDY['name']}"
 POINTS = grid_points(STUDY)  # {label: (a, e0, variant or None)}
+POINT_FILES = point_paths(RESULTS, "{point}")  # wildcard patterns: record, checkpoint, benchmark, log
+RUNS = expand(POINT_FILES["record"], point=sorted(POINTS))
 VARIANTS = bool(STUDY.get("variants"))
 ENGINE = f"{sphsand._core.version}+{sphsand._core.git_revision}"

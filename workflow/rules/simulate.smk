@@ -4,18 +4,18 @@ import sphsand.study
 # One job per grid point. The engine version is a param, so a new engine reruns the grid.
 rule simulate:
     output:
-        f"{RESULTS}/runs/{{point}}.nc",
+        POINT_FILES["record"],
     params:
         engine=ENGINE,
-        checkpoint=lambda wc: f"{RESULTS}/checkpoints/{wc.point}.npz",
+        checkpoint=lambda wc: point_paths(RESULTS, wc.point)["checkpoint"],
         scene=lambda wc: json.dumps(sphsand.study.grid_scene(STUDY, *POINTS[wc.point]), sort_keys=True),
     threads: STUDY["threads"]
     resources:
         mem_mb=STUDY["mem_mb"],
         runtime=STUDY["runtime"],
     benchmark:
-        f"{RESULTS}/benchmarks/{{point}}.tsv"
+        POINT_FILES["benchmark"]
     log:
-        f"{RESULTS}/logs/{{point}}.log",
+        POINT_FILES["log"],
     script:
         "../scripts/simulate.py"
