@@ -166,10 +166,9 @@ def _benchmark(path: Path) -> dict:
 def status(study: dict, results: str | Path) -> list[dict]:
     """Where a study's runs stand, per grid point (in grid order): `done` with the record's
     steps, wall time, runout and height; `checkpointed` with the simulated time, steps and wall
-    time of its checkpoint so far (the workflow's layout: runs/<label>.nc, checkpoints/<label>.npz
-    under `results`); or `pending`. A done point with a Snakemake benchmark (benchmarks/<label>.tsv)
-    also gets `cpu_time` and `piece_wall_time`, the CPU and wall seconds of the job that finished
-    it, and `resumed` when that job was only the last piece of a run resumed from a checkpoint:
+    time of its checkpoint so far (the files are `point_paths`' under `results`); or `pending`. A
+    done point with a Snakemake benchmark file also gets `cpu_time` and `piece_wall_time`, the
+    CPU and wall seconds of the job that finished it, and `resumed` when that job was only the last piece of a run resumed from a checkpoint:
     CPU below wall time means the job shared its core, so its wall time is an upper bound."""
     rows = []
     for label in grid_points(study):
