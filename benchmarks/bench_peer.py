@@ -127,10 +127,13 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args(argv)
     steps = tuple(args.steps)
+    # Absolute, because PySPH runs in a temporary directory; not resolved, because the venv's
+    # python is a symlink to the base interpreter and must keep its venv path.
+    pysph_python = os.path.abspath(args.pysph)
     results = []
     for threads in (1, 2):
         ours = time_sphsand(threads, steps, args.repeats)
-        peer = time_pysph(args.pysph, threads, steps, args.repeats)
+        peer = time_pysph(pysph_python, threads, steps, args.repeats)
         ratio = ours["particle_steps_per_s_median"] / peer["particle_steps_per_s_median"]
         results += [ours, peer]
         print(f"threads={threads}: sphsand {ours['particle_steps_per_s_median'] / 1e6:.3f} M particle-steps/s "
