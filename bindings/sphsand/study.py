@@ -168,8 +168,9 @@ def status(study: dict, results: str | Path) -> list[dict]:
     steps, wall time, runout and height; `checkpointed` with the simulated time, steps and wall
     time of its checkpoint so far (the files are `point_paths`' under `results`); or `pending`. A
     done point with a Snakemake benchmark file also gets `cpu_time` and `piece_wall_time`, the
-    CPU and wall seconds of the job that finished it, and `resumed` when that job was only the last piece of a run resumed from a checkpoint:
-    CPU below wall time means the job shared its core, so its wall time is an upper bound."""
+    CPU and wall seconds of the job that finished it, and `resumed` when that job was only the
+    last piece of a run resumed from a checkpoint: CPU below wall time means the job shared its
+    core, so its wall time is an upper bound."""
     rows = []
     for label in grid_points(study):
         paths = point_paths(results, label)
