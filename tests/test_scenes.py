@@ -26,7 +26,7 @@ def dp_column():
     """Aluminium-bar column (Bui et al. 2008 material) on a rough base: base friction
     mu = tan(phi) = 0.36, as rough as the material itself. (With the default mu = tan(phi/2) =
     0.17 the block slides on the base and no top stays undisturbed.)"""
-    out = runner.run(resolve(column(0.5, 0.005, DP, column={"aspect_ratio": 0.5, "base_friction": 0.36})))
+    out = runner.run(resolve(column(0.5, 0.005, DP, column={"aspect_ratio": 0.5, "base": {"condition": "no_slip"}})))
     return out, record.build(out)
 
 
@@ -100,7 +100,7 @@ def test_dense_dilates_and_loose_contracts_towards_the_critical_state(sand_colum
     about 0.92) contracts, so the dense deposit takes more room than its column did and the
     loose one less, and the two end near the same void ratio (the critical state forgets the
     initial density). Elastic compression under the column's own weight is below 0.1 %.
-    Measured: area 1.102 / 0.949 of the column's, mean void ratio 0.909 / 0.931."""
+    Measured on the fixed base: area 1.044 / 0.914 of the column's, mean void ratio 0.912 / 0.928."""
     (dense_out, _), (loose_out, _) = sand_columns[0.75], sand_columns[1.05]
     dense_area, loose_area = deposit_area_ratio(dense_out), deposit_area_ratio(loose_out)
     dense_e = float(np.mean(dense_out.sim.field("void_ratio")))
@@ -210,7 +210,7 @@ def test_channel_runs_to_rest_with_its_wall_moving_away():
 def test_3d_slab_column_runs():
     """The paper's 3D slab between free-slip symmetry planes, smoke-sized (2 particles thick)."""
     scene = column(1.0, 0.02, simsand(0.95), dimension=3,
-                   run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.05}})
+                   run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.2}})
     scene["column"]["slab_thickness"] = 0.04
     out = runner.run(resolve(scene))
     ds = record.build(out)

@@ -1,13 +1,16 @@
 """The paper's experiments as scene templates, expanded into bodies, walls and stages.
 
 column (Yin et al. 2018, Figs. 7-14; Lube et al. 2005): basal length di, height hi = a di,
-  against a fixed back wall at x = 0 on a rough base z = 0, held by a gate at x = di. 2D plane
+  against a back wall at x = 0 on the fixed base z = 0, held by a gate at x = di. 2D plane
   strain by default; `dimension: 3` gives the paper's slab of thickness `slab_thickness` between
   two free-slip symmetry planes. Vertical axis: the last coordinate.
 channel (Yin et al. 2018, Figs. 2-6; Bui et al. 2008): a block length x height between a fixed
   left wall and a right wall that moves away horizontally at `wall_speed` from the release.
-Walls: Coulomb friction mu = tan(phi_c / 2) (0.28 for Toyoura sand, as in the paper) unless
-  overridden. Initial stress: the geostatic K0 state, sigma_v = -rho g (hi - z),
+Base: the paper's fixed base ("the bottom surface was set as a fixed boundary"): the sand does
+  not slip on it and its shear traction is what the adjacent sand carries (no-slip dummies with
+  the sand's stress); `base: {condition: coulomb, friction: mu}` makes it a Coulomb plate.
+Walls (back wall, gate, the channel's walls, the paper's rigid plates): Coulomb friction
+  mu = tan(phi_c / 2) (0.28 for Toyoura sand, as in the paper) unless overridden. Initial stress: the geostatic K0 state, sigma_v = -rho g (hi - z),
   sigma_h = sigma_out-of-plane = K0 sigma_v with Jaky's K0 = 1 - sin(phi_c), followed by the
   damped geostatic stage of the runner (stresses and model state kept, velocities zeroed).
 """
@@ -57,10 +60,24 @@ def _k0(config: dict) -> float:
     return nu / (1 - nu)
 
 
-def _wall(name, normal, a, b, friction, role="fixed", **kw):
-    w = {"name": name, "normal": normal, "span": [a, b], "condition": "coulomb", "friction": friction,
+def _wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw):
+    w = {"name": name, "normal": normal, "span": [a, b], "condition": condition, "friction": friction,
          "role": role, **kw}
     return fill_defaults(w, scene_schema(), scene_schema()["$defs"]["wall"])
+
+
+def _base(block: dict, kind: str, mu_default: float) -> dict:
+    """The floor's condition: the paper's fixed base (no slip) unless `base.condition` says
+    otherwise; a friction is meaningful for a Coulomb base only."""
+    base = fill_defaults(block.get("base", {}), scene_schema(), scene_schema()["$defs"]["base"])
+    if "friction" in base and base["condition"] != "coulomb":
+        raise ConfigError(f"scene: {kind}.base.friction = {base['friction']} contradicts {kind}.base.condition = "
+                          f"{base['condition']!r} (no friction law on that base); allowed: friction with condition "
+                          "'coulomb'")
+    if base["condition"] == "coulomb":
+        base.setdefault("friction", mu_default)
+    block["base"] = base
+    return {"condition": base["condition"], "friction": base.get("friction", 0.0)}
 
 
 def _geostatic_stress(positions: np.ndarray, hi: float, rho: float, g: float, k0: float) -> np.ndarray:
@@ -112,7 +129,7 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         hi = a * di
         length, height = di, hi
         room = col.get("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
-        mu_base = col.get("base_friction", mu_default)
+        base = _base(col, "column", mu_default)
         mu_wall = col.get("wall_friction", mu_default)
         gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
         if gate["mode"] == "remove" and "speed" in col.get("gate", {}):
@@ -126,7 +143,7 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         length, height = float(ch["length"]), float(ch["height"])
         di, hi = length, height
         room = float(ch["runout_room"])
-        mu_base = ch.get("base_friction", mu_default)
+        base = _base(ch, "channel", mu_default)
         mu_wall = ch.get("wall_friction", mu_default)
     if length < 4 * dx or height < 4 * dx:
         raise ConfigError(
@@ -155,7 +172,7 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         return [nx, nz] if dim == 2 else [nx, 0.0, nz]
 
     walls = [
-        _wall("base", normal(0, 1), *span(-margin, 0.0, x_end, 0.0), mu_base),
+        _wall("base", normal(0, 1), *span(-margin, 0.0, x_end, 0.0), base["friction"], condition=base["condition"]),
         _wall("back", normal(1, 0), *span(0.0, 0.0, 0.0, top), mu_wall),
     ]
     if kind == "column":

@@ -66,6 +66,9 @@ def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> 
                 scene[key] = v[key]
         if "numerics" in v:
             scene["numerics"] = {**scene.get("numerics", {}), **v["numerics"]}
+        for block in ("column", "channel"):  # the template's block, key by key (base, gate, walls)
+            if block in v:
+                scene[block] = {**scene.get(block, {}), **copy.deepcopy(v[block])}
     if scene.get("scene", "column") == "column":
         scene["scene"] = "column"
         scene.setdefault("column", {})["aspect_ratio"] = float(a)

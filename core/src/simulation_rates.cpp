@@ -1,9 +1,9 @@
 // Simulation<D>: what one step computes between the neighbour search and the drift (see
 // simulation.hpp): the wall dummies' state (Adami, Hu & Adams 2012), the artificial stress
 // (Gray, Monaghan & Swift 2001), the momentum equation's pair sums with the artificial viscosity
-// (Bui et al. 2008, Eq. 37) and wall friction, the corrected velocity gradient (Bonet & Lok 1999), and
-// the density and stress update. Every loop gathers onto particle i, so the result does not
-// depend on the thread count.
+// (Bui et al. 2008, Eq. 37) and wall friction, the corrected velocity gradient (Bonet & Lok 1999)
+// with the SPH continuity rate, and the density and stress update. Every loop gathers onto
+// particle i, so the result does not depend on the thread count.
 #include "sphsand/simulation.hpp"
 
 #include <cmath>
@@ -224,18 +224,25 @@ void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
   // V_j = m_j / rho_j once per particle, not a division in every pair
   volume_.resize(p_.n_total);
   for_each_particle(0, p_.n_total, [&](std::ptrdiff_t j) { volume_[j] = p_.mass[j] / p_.density[j]; });
+  density_rate_.resize(p_.n_soil);
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     const Vec<D> vi = p_.v(i);
     const Vec<D> xi = p_.x(i);
     MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
+    Real density_rate = 0;
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const std::int32_t j = pairs_.j[k];
       const Real volume = volume_[j];
       const Vec<D> dx = xi - p_.x(j);
       const Vec<D> grad = pairs_.grad(k, dx);
-      raw += volume * (p_.v(j) - vi) * grad.transpose();
+      const Vec<D> dv = p_.v(j) - vi;
+      raw += volume * dv * grad.transpose();
+      // the SPH continuity equation (Monaghan 1992; Bui et al. 2008):
+      // D rho_i / Dt = sum_j m_j (v_i - v_j) . grad_i W_ij (see objective_step.hpp)
+      density_rate -= p_.mass[j] * dv.dot(grad);
       if constexpr (Corrected) M -= volume * grad * dx.transpose();
     }
+    density_rate_[i] = density_rate;
     if constexpr (Corrected) {
       // Bonet & Lok (1999) correction C_i = M_i^-1, in the same pass over the pairs, applied
       // only where the support is resolved in every direction: the smallest singular value of
@@ -263,6 +270,7 @@ void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
   objective.velocity_gradient = L.data();
   objective.dt = dt_;
   objective.density = p_.density.data();
+  objective.density_rate = density_rate_.data();
   model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data(),
                    stress_schedule_);
 }

@@ -42,6 +42,8 @@ properties:
         spacing: {type: number, exclusiveMinimum: 0, description: "particle spacing (m)"}
         dimension: {enum: [2, 3]}
         numerics: {type: object, description: "merged into the template's numerics (scene schema)"}
+        column: {type: object, description: "merged into the column template's keys (scene schema), e.g. base, gate, wall_friction"}
+        channel: {type: object, description: "merged into the channel template's keys (scene schema)"}
         aspect_ratio: {type: array, minItems: 1, items: {type: number}, description: "run this variant only at these aspect ratios of the grid"}
   reference_variant: {type: string, description: "the variant the others are compared with (the finest); default: the one with the smallest spacing"}
   threads: {type: integer, minimum: 1, maximum: 256, default: 1, description: "OpenMP threads per run"}

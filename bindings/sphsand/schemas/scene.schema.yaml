@@ -180,8 +180,8 @@ $defs:
       base_length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "di (m)"}
       slab_thickness: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "3D slab thickness (m)"}
       runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, description: "length of base ahead of the gate in units of di; default from the Lube law"}
-      base_friction: {type: number, minimum: 0, maximum: 10, description: "mu of the base; default tan(phi_c/2)"}
-      wall_friction: {type: number, minimum: 0, maximum: 10, description: "mu of back wall and gate; default tan(phi_c/2)"}
+      base: {$ref: "#/$defs/base"}
+      wall_friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the back wall and the gate (-); default tan(phi_c/2)"}
       gate: {$ref: "#/$defs/gate"}
 
   channel:
@@ -193,8 +193,20 @@ $defs:
       height: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1}
       wall_speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "m/s"}
       runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, default: 2.5, description: "base length ahead of the moving wall in units of length"}
-      wall_friction: {type: number, minimum: 0, maximum: 10}
-      base_friction: {type: number, minimum: 0, maximum: 10}
+      wall_friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the fixed and the moving wall (-); default tan(phi_c/2)"}
+      base: {$ref: "#/$defs/base"}
+
+  base:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "the floor of a column or channel. Default: the paper's fixed base (Yin et al. 2018: 'the bottom surface was set as a fixed boundary'), sand that does not slip on it and whose shear traction is what the adjacent sand carries; 'coulomb' makes it a rigid plate with Coulomb friction"
+    properties:
+      condition:
+        enum: [no_slip, coulomb, free_slip]
+        default: no_slip
+        description: "no_slip: the fixed base (dummies mirror the velocity and carry the sand's stress, shear included); coulomb: a plate with Coulomb friction `friction`; free_slip: frictionless"
+      friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the base (-), with condition 'coulomb' only; default tan(phi_c/2)"}
 
   gate:
     type: object

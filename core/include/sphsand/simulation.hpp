@@ -145,6 +145,7 @@ class Simulation {
   RowBlock<D * D> stress_over_rho2_;   ///< sigma_i / rho_i^2, D x D, for the force loop
   RowBlock<D * D> grad_v_;
   Column volume_;                      ///< m_i / rho_i, for the velocity-gradient pass
+  Column density_rate_;                ///< D rho_i / Dt of the SPH continuity equation
   Column contact_loss_;                ///< per particle, this step (drift)
   Column power_stress_, power_viscous_, power_friction_, power_damping_, power_wall_;
   Real h_ = 0, w_dx_ = 0;

@@ -7,7 +7,8 @@
 // (Shepard weights W_wf / sum W):
 //   stress    sigma_w = sum_f [sigma_f - rho_f ((g - a_wall) . (x_w - x_f)) I] W_wf / sum W_wf
 //             (the hydrostatic correction keeps the normal traction right at the wall),
-//   density   rho_w = sum_f rho_f W_wf / sum W_wf,
+//   density   rho_w = rho_0, the reference density (a Shepard average took in the low
+//             density of sparse particles at a thinning front; sigma_w / rho_w^2 then ejected them),
 //   velocity  v~ = sum_f v_f W_wf / sum W_wf, then
 //             no_slip:              v_w = 2 v_wall - v~
 //             free_slip / coulomb:  normal part 2 v_wall.n - v~.n, tangential part v~.t.
@@ -17,7 +18,11 @@
 // of the discrete stress divergence near the wall). A coulomb wall adds Coulomb friction
 // opposing the tangential slip velocity, of magnitude min(mu F_n, |v_t| / dt) per unit mass,
 // with F_n the normal component of the summed pair force of that wall (sticking when the slip
-// would reverse within the step).
+// would reverse within the step). F_n is not the contact traction alone (it contains the
+// particle's own sigma_i / rho_i^2 term and is negative on the second and third rows), so this
+// friction is not Coulomb's law to the percent: docs/method.md, "Walls".
+// A no_slip wall is the paper's fixed base: the mirrored velocity and the unmirrored stress
+// make the wall carry the shear of the adjacent material, bounded by its own strength.
 // A wall can move with a prescribed velocity in [motion_start, motion_end) and be removed at
 // removal_time (its dummies are then inactive): that is the gate.
 #pragma once
