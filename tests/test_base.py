@@ -4,6 +4,7 @@ failure the fixed base first showed, at the smallest size that reproduced it; an
 CI-sized column's final runout and height, so that an unintended physics change fails here."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -102,3 +103,19 @@ def test_thin_front_on_the_fixed_base_runs_to_rest():
     residual = v["kinetic_energy"] + v["potential_energy"] + dissipated - v["work_wall"] - (
         v["kinetic_energy"][0] + v["potential_energy"][0])
     assert np.max(np.abs(residual)) < 1e-3 * released.max()
+
+
+def test_a_study_variant_sets_the_base_and_the_gate():
+    """Study variants merge their `column` keys into the template's, key by key: the
+    convergence study's Coulomb-floor and gate-lift variants (studies/convergence.yaml)."""
+    from sphsand import study
+
+    spec = study.load_study(Path(__file__).resolve().parent.parent / "studies" / "convergence.yaml")
+    walls = {w["name"]: w for w in resolve(study.grid_scene(spec, 1.5, 0.95, "dx5_coulomb_base")).engine["walls"]}
+    assert walls["base"]["condition"] == "coulomb"
+    assert walls["base"]["friction"] == pytest.approx(MU_PLATE, rel=1e-12)
+    lifted = resolve(study.grid_scene(spec, 1.5, 0.95, "dx5_gate_lift"))
+    gate = {w["name"]: w for w in lifted.engine["walls"]}["gate"]
+    assert gate["velocity"] == [0.0, 1.0]
+    assert {w["name"]: w for w in lifted.engine["walls"]}["base"]["condition"] == "no_slip"
+    assert lifted.config["column"]["aspect_ratio"] == 1.5

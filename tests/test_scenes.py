@@ -115,16 +115,14 @@ def test_dense_dilates_and_loose_contracts_towards_the_critical_state(sand_colum
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
     "the paper's ordering (Yin et al. 2018: above a = 1.15 the denser column runs out less) "
-    "needs a finer spacing: at 5 mm the denser runs out farther, outside the round-off spread "
-    "(five storage orders each: 5.68-5.84 for e0 = 0.75, 5.27-5.46 for 1.05; its deposit "
-    "dilates to 1.088 of the column's area, the loose one contracts to 0.940); at 2.5 mm the "
-    "looser runs out 0.8 % farther (6.034 against 5.985). README, Known limitations. strict: a "
-    "change that restores the order at 5 mm must be looked at, not absorbed"))
+    "does not hold at 5 mm on the fixed base: the runouts are 4.379 / 4.660 / 4.006 for "
+    "e0 = 0.75 / 0.95 / 1.05 (heights 1.490 / 1.432 / 1.411: the denser stands higher), the "
+    "loosest the shortest (on the Coulomb floor of sphsand 0.1.0 the densest was the longest, "
+    "5.68-5.84 against 5.27-5.46). docs/validation.md. strict: a change that restores the order "
+    "at 5 mm must be looked at, not absorbed"))
 def test_looser_runs_farther_at_5_mm():
-    """The paper's claim at 5 mm (20 x 60 particles, about 2 min a run): the looser column runs
-    out farther, the denser stands higher. The previous engine (7eaf5d4) gave 5.59 (e0 = 1.05)
-    against 5.49 (0.75), a difference inside one run's round-off spread; this one 5.27 against
-    5.84 (heights 1.28 / 1.39)."""
+    """The paper's claim at 5 mm (20 x 60 particles, 2-4 min a run): the looser column runs
+    out farther, the denser stands higher."""
     runs = sand_pair(0.005)
     dense, loose = runs[0.75][1], runs[1.05][1]
     assert float(loose.runout_final) > float(dense.runout_final)
