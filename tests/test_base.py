@@ -119,3 +119,15 @@ def test_a_study_variant_sets_the_base_and_the_gate():
     assert gate["velocity"] == [0.0, 1.0]
     assert {w["name"]: w for w in lifted.engine["walls"]}["base"]["condition"] == "no_slip"
     assert lifted.config["column"]["aspect_ratio"] == 1.5
+
+
+def test_a_friction_on_a_base_without_friction_law_is_refused():
+    from sphsand import ConfigError
+
+    with pytest.raises(ConfigError) as info:
+        resolve(sand_column(1.5, 0.01, base={"friction": 0.5}))
+    message = str(info.value)
+    assert "column.base.friction = 0.5" in message and "'no_slip'" in message and "'coulomb'" in message
+    with pytest.raises(ConfigError) as info:
+        resolve(sand_column(1.5, 0.01, base_friction=0.36))
+    assert "base_friction" in str(info.value)
