@@ -24,6 +24,7 @@ variants:
   - {name: dx5_alpha0.2, numerics: {viscosity_alpha: 0.2}, aspect_ratio: [1.5, 7.0]}
   - {name: dx2.5_alpha0.05, spacing: 0.0025, numerics: {viscosity_alpha: 0.05}, aspect_ratio: [1.5, 7.0]}
   - {name: dx2.5_alpha0.2, spacing: 0.0025, numerics: {viscosity_alpha: 0.2}, aspect_ratio: [1.5, 7.0]}
+  - {name: dx2_alpha0.05, spacing: 0.002, numerics: {viscosity_alpha: 0.05}, aspect_ratio: [1.5]}
   # the causes of the difference from Lube, one at a time at 5 mm
   - {name: dx5_gate_lift, description: "the gate lifted at 1 m/s instead of removed at once (Lube et al. lifted theirs; the speed is an assumption)", column: {gate: {mode: lift, speed: 1.0}}, aspect_ratio: [1.5, 7.0]}
   - {name: dx5_coulomb_base, description: "the Coulomb 0.28 floor of sphsand 0.1.0 instead of the fixed base", column: {base: {condition: coulomb}}, aspect_ratio: [1.5, 7.0]}
@@ -35,5 +36,6 @@ variants:
   - {name: dx5_sort10, numerics: {sort_interval: 10}, aspect_ratio: [1.5]}
   - {name: dx5_sort20, numerics: {sort_interval: 20}, aspect_ratio: [1.5]}
   - {name: dx5_sort100, numerics: {sort_interval: 100}, aspect_ratio: [1.5]}
+  - {name: dx2.5_sort10, spacing: 0.0025, numerics: {sort_interval: 10}, aspect_ratio: [1.5]}
 threads: 1
 t_max: 8.0

@@ -75,7 +75,8 @@ PINNED_RUNOUT, PINNED_HEIGHT = 1.8418, 1.1268
 
 def test_regression_pin_of_a_ci_sized_column(bases):
     """An unintended change of the physics moves this column's final runout or height by more
-    than 1 % (the round-off spread of a 10 mm run is below 0.1 %: README, convergence study)."""
+    than 1 %. Its storage-order spread is 1e-12 (re-sorting every 0, 10, 20, 50 or 100 steps
+    gives the same runout to 12 digits), so a pure refactor stays far inside the band."""
     _, ds = bases["fixed"]
     print(f"\npinned column: runout {float(ds.runout_final):.5f}, height {float(ds.height_final):.5f}")
     assert float(ds.runout_final) == pytest.approx(PINNED_RUNOUT, rel=0.01)
