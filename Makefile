@@ -16,7 +16,7 @@ $(VENV)/.installed: $(SOURCES)
 	$(PY) -m pip install -q ".[test,workflow,vtk]"
 	touch $@
 
-# developer install: editable, rebuilt on import after a C++ edit (ecosystem.md 1.5)
+# developer install: editable, rebuilt on import after a C++ edit
 dev:
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q scikit-build-core pybind11 cmeel-eigen ninja

@@ -1,4 +1,4 @@
-"""Bad input, the table of issue 7: bad column scenes and studies (wrong types, negative sizes,
+"""Bad input: bad column scenes and studies (wrong types, negative sizes,
 e0 outside (0.3, 2), a outside (0, 20], a spacing larger than the column, unknown material, gate
 or key names, contradictory options, missing and unreadable files) each raise a ConfigError
 naming the key and what is allowed, before anything is written. (Custom-scene cases:

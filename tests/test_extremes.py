@@ -1,4 +1,4 @@
-"""Numerical stability at the extremes (issue 7): limits the engine must get exactly (free fall,
+"""Numerical stability at the extremes: limits the engine must get exactly (free fall,
 zero gravity), a time step above the stable one detected, a geostatic stage that does not come
 to rest reported, and the tallest columns (a = 9 and 12, dense and loose) run to rest at the
 coarsest spacing without NaN, energy growth, wall crossing or tension at the free surface."""

@@ -1,4 +1,4 @@
-"""SIMSAND at a material point (Yin et al. 2018, Tables 1-2; physics.md section 1)."""
+"""SIMSAND at a material point (Yin et al. 2018, Tables 1-2)."""
 
 import numpy as np
 import pytest

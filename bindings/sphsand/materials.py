@@ -2,7 +2,7 @@
 
 toyoura: SIMSAND parameters of Toyoura sand, Yin, Jin, Kotronis & Wu (2018), Table 2
 (p_at = 101.3 kPa as in the note of their Table 1). The numerical safeguards (min_pressure,
-tension_cutoff, void-ratio bounds, tolerances) are ours, documented in physics.md section 1.4.
+tension_cutoff, void-ratio bounds, tolerances) are ours, documented in docs/method.md, "SIMSAND at low pressure".
 
 bui2008_aluminium: the aluminium-bar material of Bui, Fukagawa, Sako & Ohno (2008) as quoted by
 Yin et al. (2018) and the issue: phi = 19.8 deg, c = 0, psi = 0, E = 5.84 MPa, nu = 0.3,

@@ -10,7 +10,8 @@ Base: the paper's fixed base ("the bottom surface was set as a fixed boundary"):
   not slip on it and its shear traction is what the adjacent sand carries (no-slip dummies with
   the sand's stress); `base: {condition: coulomb, friction: mu}` makes it a Coulomb plate.
 Walls (back wall, gate, the channel's walls, the paper's rigid plates): Coulomb friction
-  mu = tan(phi_c / 2) (0.28 for Toyoura sand, as in the paper) unless overridden. Initial stress: the geostatic K0 state, sigma_v = -rho g (hi - z),
+  mu = tan(phi_c / 2) (0.28 for Toyoura sand, as in the paper) unless overridden.
+Initial stress: the geostatic K0 state, sigma_v = -rho g (hi - z),
   sigma_h = sigma_out-of-plane = K0 sigma_v with Jaky's K0 = 1 - sin(phi_c), followed by the
   damped geostatic stage of the runner (stresses and model state kept, velocities zeroed).
 """
@@ -77,7 +78,7 @@ def _base(block: dict, kind: str, mu_default: float) -> dict:
     if base["condition"] == "coulomb":
         base.setdefault("friction", mu_default)
     block["base"] = base
-    return {"condition": base["condition"], "friction": base.get("friction", 0.0)}
+    return base
 
 
 def _geostatic_stress(positions: np.ndarray, hi: float, rho: float, g: float, k0: float) -> np.ndarray:
@@ -172,7 +173,8 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         return [nx, nz] if dim == 2 else [nx, 0.0, nz]
 
     walls = [
-        _wall("base", normal(0, 1), *span(-margin, 0.0, x_end, 0.0), base["friction"], condition=base["condition"]),
+        _wall("base", normal(0, 1), *span(-margin, 0.0, x_end, 0.0), base.get("friction", 0.0),
+              condition=base["condition"]),
         _wall("back", normal(1, 0), *span(0.0, 0.0, 0.0, top), mu_wall),
     ]
     if kind == "column":

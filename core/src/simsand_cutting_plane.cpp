@@ -1,5 +1,5 @@
 // SIMSAND stress integration, the fallback of the Newton return (simsand_return.cpp): the
-// cutting plane (Ortiz & Simo 1986; physics.md 1.3) from the elastic trial, refined to the
+// cutting plane (Ortiz & Simo 1986) from the elastic trial, refined to the
 // backward-Euler point by a fixed point on the flow direction with a scalar Newton solve for
 // dlambda. Slower (about 7 yield evaluations a plastic point, each with the stress invariants),
 // but it takes the points where the Newton solve on (p', dlambda) does not converge cleanly:

@@ -119,8 +119,8 @@ inline Simsand::ReturnStep Simsand::advance(NewtonReturn& r, Radial& m, bool wit
   if (!(std::abs(det) > 0.0)) return ReturnStep::failed;
   r.p = p + (j12 * r2 - j22 * r1) / det;
   r.dl = dl + (j21 * r1 - j11 * r2) / det;
-  if (r.p <= p_.tension_cutoff) {  // the return heads into tension: the apex (physics.md 1.4),
-    eps_d_out = r.eps_d_start + r.q_trial / (3.0 * G);  // as the cutting plane of physics.md
+  if (r.p <= p_.tension_cutoff) {  // the return heads into tension: the apex (docs/method.md),
+    eps_d_out = r.eps_d_start + r.q_trial / (3.0 * G);  // as the cutting plane (Ortiz & Simo 1986)
     sig_out = p_.tension_cutoff * identity_voigt();      // 1.3 does
     return ReturnStep::done;
   }

@@ -15,13 +15,13 @@
 // dg/dq = 1, the deviatoric part of D:m is 3G s/q: the deviator stays parallel to the trial
 // one (a radial return, as in J2 plasticity; Simo & Hughes 1998, Computational Inelasticity)
 // and the Lode angle keeps its trial value, so the return is a Newton solve on (p', dlambda)
-// alone with q = q_trial - 3G dlambda (physics.md 1.3's cutting plane, Ortiz & Simo 1986,
+// alone with q = q_trial - 3G dlambda (the cutting plane of Ortiz & Simo 1986,
 // moves along the same path with the flow direction of each iterate; the Newton solve returns
 // to the backward-Euler point in 2-4 evaluations). A Newton iterate in tension (p' <= p_t)
 // sends the point to the apex, as the cutting plane does; a return that would cross the
 // hydrostatic axis or does not converge in 12 iterations is taken by the cutting plane refined
 // to backward Euler (simsand_cutting_plane.cpp). Automatic sub-stepping when an increment is too
-// large or a return fails. Low-pressure safeguards (physics.md 1.4): stiffness from
+// large or a return fails. Low-pressure safeguards (docs/method.md): stiffness from
 // max(p', p_min), tension cut-off to the apex p' = p_t, the yield test in the multiplied form
 // (no division by p'), the void ratio kept in [void_ratio_lower, void_ratio_upper].
 // State: [void_ratio, deviatoric_plastic_strain].
