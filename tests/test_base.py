@@ -68,9 +68,9 @@ def test_fixed_base_runs_shorter_and_stands_steeper_than_a_coulomb_base(bases):
     assert slopes["fixed"] > math.degrees(math.atan(MU_PLATE))
 
 
-# recorded with the commit that introduced the fixed base (a = 1.5, 10 mm, e0 = 0.95, 1 thread
+# recorded with the Coulomb law at the plane for the plates (a = 1.5, 10 mm, e0 = 0.95, 1 thread
 # or 2: the result does not depend on the thread count)
-PINNED_RUNOUT, PINNED_HEIGHT = 1.8418, 1.1268
+PINNED_RUNOUT, PINNED_HEIGHT = 1.7479, 1.1147
 
 
 def test_regression_pin_of_a_ci_sized_column(bases):

@@ -21,12 +21,15 @@ def simsand(e0):
 DP = {"model": "drucker_prager", "set": "bui2008_aluminium"}
 
 
+DP_TC = np.sqrt(0.05 / 9.81)  # tc of the a = 0.5 column, hi = 0.05 m
+
+
 @pytest.fixture(scope="module")
 def dp_column():
-    """Aluminium-bar column (Bui et al. 2008 material) on a rough base: base friction
-    mu = tan(phi) = 0.36, as rough as the material itself. (With the default mu = tan(phi/2) =
-    0.17 the block slides on the base and no top stays undisturbed.)"""
-    out = runner.run(resolve(column(0.5, 0.005, DP, column={"aspect_ratio": 0.5, "base": {"condition": "no_slip"}})))
+    """Aluminium-bar column (Bui et al. 2008 material) on the fixed base, with a snapshot at
+    0.75 tc, when the first failure line has formed."""
+    out = runner.run(resolve(column(0.5, 0.005, DP, column={"aspect_ratio": 0.5, "base": {"condition": "no_slip"}},
+                                    output={"snapshots": [0.75 * DP_TC]})))
     return out, record.build(out)
 
 
@@ -51,30 +54,48 @@ def stop_time(ds, fraction=1e-4):
     return float(ds.t.values[np.nonzero(moving)[0][-1] + 1]) if moving.any() else 0.0
 
 
+def line_fit(x0, eps, threshold=0.05):
+    """The failure line (probes.failure_line) fitted by a straight line: angle from the
+    horizontal (deg), R^2, and the line's x at its lowest and highest row."""
+    xs, zs = failure_line(x0, eps, 0.005, threshold)
+    fit, residual = np.polyfit(xs, zs, 1, full=True)[:2]
+    r2 = 1.0 - residual[0] / np.sum((np.asarray(zs) - np.mean(zs)) ** 2)
+    return float(np.degrees(np.arctan(-fit[0]))), float(r2), xs, zs
+
+
 def test_dp_column_collapses_to_rest_with_undisturbed_top_and_failure_line(dp_column):
+    """The first failure line is a straight shear band from the gate foot to the top at an angle
+    between Roscoe's 45 deg (the band of a material that does not dilate, psi = 0) and Coulomb's
+    45 + phi/2 = 54.9 deg (Vardoulakis 1980 puts non-associated bands between the two); measured
+    47.6 deg at 0.75 tc with the 5 % contour of the plastic strain (42 deg with a 1 % contour).
+    The surface flow then erodes the wedge behind it: at rest the boundary of the sheared (and of
+    the displaced) material is a straight line at 31.7 deg, shallower than the first. Behind it the
+    top is undisturbed: it keeps its height and the back corner did not move."""
     out, ds = dp_column
     a, dx_over_di = 0.5, 0.005 / 0.1
     assert ds.attrs["stop_reason"] == "rest"
     assert abs(float(ds.height_final) - a) <= dx_over_di  # the top stays at hi (within a particle)
     assert float(ds.runout_final) > 0.3
-    # failure line: an undisturbed wedge behind a line through the material, flowing zone ahead
-    final = ds.isel(snapshot=-1)
     x0 = np.asarray(out.sim.scene.engine["positions"])  # initial positions, original order
-    eps = final.deviatoric_plastic_strain.values
+    early, final = ds.isel(snapshot=0), ds.isel(snapshot=-1)
+    assert float(early.snapshot_t) == pytest.approx(0.75, rel=1e-9)
     top_back = (x0[:, 0] < 0.3 * 0.1) & (x0[:, -1] > 0.6 * 0.05)
-    assert np.median(eps[top_back]) < 0.05
+    moved = np.linalg.norm(final.position.values - x0, axis=1)
+    assert np.median(moved[top_back]) < 0.1 * 0.005
+    eps = final.deviatoric_plastic_strain.values
     front_base = (x0[:, 0] > 0.8 * 0.1) & (x0[:, -1] < 0.3 * 0.05)
     assert np.median(eps[front_base]) > 0.2
-    # the boundary (eps = 5 %) climbs from the gate foot towards the top: a line, not a blob
-    xs, zs = failure_line(x0, eps, 0.005, 0.05)
-    fit, residual = np.polyfit(xs, zs, 1, full=True)[:2]
-    slope = fit[0]
-    r2 = 1.0 - residual[0] / np.sum((np.asarray(zs) - np.mean(zs)) ** 2)
-    angle = np.degrees(np.arctan(-slope))
-    print(f"DP a=0.5: runout {float(ds.runout_final):.3f}, height {float(ds.height_final):.3f}, "
-          f"failure line {angle:.0f} deg from the horizontal (R^2 {r2:.3f}; Rankine 45 + phi/2 = 54.9)")
-    assert len(zs) == 10 and slope < 0 and r2 > 0.95  # one straight line, rising towards the back
-    assert xs[0] > 0.7 * 0.1 and xs[-1] < 0.5 * 0.1  # from near the gate foot to the top surface
+    first, r2_first, xs_first, zs_first = line_fit(x0, early.deviatoric_plastic_strain.values)
+    last, r2_last, xs, zs = line_fit(x0, eps)
+    print(f"DP a=0.5: runout {float(ds.runout_final):.3f}, height {float(ds.height_final):.3f}, failure line "
+          f"{first:.1f} deg at 0.75 tc (R^2 {r2_first:.3f}), {last:.1f} deg at rest (R^2 {r2_last:.3f}); "
+          f"Roscoe 45, Coulomb 45 + phi/2 = 54.9")
+    for x_line, z_line, r2 in ((xs_first, zs_first, r2_first), (xs, zs, r2_last)):
+        assert len(z_line) == 10 and r2 > 0.95  # one straight line through every row
+        assert x_line[0] > 0.7 * 0.1  # from near the gate foot
+    assert 45.0 <= first <= 45.0 + 19.8 / 2
+    assert last < first - 5.0
+    assert xs[-1] < 0.5 * 0.1  # the line at rest reaches the top surface behind its middle
 
 
 def test_denser_stands_higher(sand_columns):
@@ -206,9 +227,11 @@ def test_channel_runs_to_rest_with_its_wall_moving_away():
 
 
 def test_3d_slab_column_runs():
-    """The paper's 3D slab between free-slip symmetry planes, smoke-sized (2 particles thick)."""
+    """The paper's 3D slab between free-slip symmetry planes, smoke-sized (2 particles thick).
+    Its geostatic stage comes to rest in 0.35 s (0.70 s with frictionless plates, 0.97 s with
+    no-slip plates): the stage's max_time is 0.5 s here, not the template's 2 s."""
     scene = column(1.0, 0.02, simsand(0.95), dimension=3,
-                   run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.2}})
+                   run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.5}})
     scene["column"]["slab_thickness"] = 0.04
     out = runner.run(resolve(scene))
     ds = record.build(out)

@@ -51,6 +51,8 @@ Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
       if (!(p_.position(i, d) >= s.domain_lower[d] && p_.position(i, d) <= s.domain_upper[d]))
         throw std::invalid_argument("material particle outside the domain");
   active_.assign(n_total, 1);
+  wall_friction_shear_.setZero(n_total - n_soil, D);
+  wall_sticks_.assign(n_total - n_soil, 0);
   wall_velocity_.assign(s.walls.size(), Vec<D>::Zero());
   power_stress_.setZero(n_soil);
   contact_loss_.setZero(n_soil);
@@ -142,8 +144,8 @@ void Simulation<D>::drift() {
       if (vn < 0) {
         // the normal impulse m |vn| that stops the particle also carries friction: Coulomb
         // walls take up to mu |vn| of the tangential speed (relative to the wall), no-slip
-        // walls all of it. (The friction of the force loop sees only the dummies' pressure
-        // force; a particle held by this constraint instead would otherwise slide freely.)
+        // walls all of it. (The friction of the force loop follows the stress at the plane;
+        // a particle held by this constraint instead would otherwise slide freely.)
         Vec<D> vt = v - wall_velocity_[w] - vn * wall.normal;
         const Real speed = vt.norm();
         if (wall.condition == WallCondition::coulomb && speed > 0)

@@ -24,8 +24,9 @@ void Simulation<D>::fill_walls(bool velocity_only) {
     if (!active_[w]) return;
     const WallSpec<D>& wall = spec_.walls[p_.wall[w]];
     const Vec<D> vw = wall_velocity_[p_.wall[w]];
-    Real sum_w = 0, c = 0;
-    Vec<D> v = Vec<D>::Zero();
+    Real sum_w = 0, c = 0, density_sum = 0, sum_normal_gradient = 0;
+    Vec<D> v = Vec<D>::Zero(), v_gradient_weighted = Vec<D>::Zero();
+    const bool coulomb = wall.condition == WallCondition::coulomb;
     Voigt6 sigma = Voigt6::Zero();
     const Vec<D> xw = p_.x(w);
     for (std::int32_t k = pairs_.begin(w); k < pairs_.end(w); ++k) {
@@ -35,15 +36,23 @@ void Simulation<D>::fill_walls(bool velocity_only) {
       v += wk * p_.v(f);
       if (!velocity_only) {
         c += wk * p_.wave_speed[f];
+        density_sum += wk * p_.density[f];
         // the wall does not accelerate here (prescribed constant velocity): a_wall = 0
         const Vec<D> dx = xw - p_.x(f);
         const Real hydro = p_.density[f] * g.dot(dx);
         sigma += wk * (p_.sigma(f) - hydro * identity_voigt());
+        if (coulomb) {
+          // the weights m_f |n . grad W| with which the friction is spread over the material
+          const Real weight = p_.mass[f] * std::abs(wall.normal.dot(pairs_.grad(k, dx)));
+          sum_normal_gradient += weight;
+          v_gradient_weighted += weight * p_.v(f);
+        }
       }
     }
     if (sum_w <= 0) {
       p_.velocity.row(w) = vw.transpose();
       if (!velocity_only) {
+        Eigen::Map<Vec<D>>(wall_friction_shear_.data() + D * (w - p_.n_soil)).setZero();
         p_.stress.row(w).setZero();
         p_.density[w] = rho0;
         p_.wave_speed[w] = 0;
@@ -51,8 +60,53 @@ void Simulation<D>::fill_walls(bool velocity_only) {
       return;
     }
     v /= sum_w;
+    const std::ptrdiff_t dummy = w - p_.n_soil;
+    if (coulomb && !velocity_only) {
+      // Coulomb's law on the wall's traction, decided at the dummy from the material's stress
+      // extrapolated to it (normal n into the material, tension positive): the material's shear
+      // on the plane s = (sigma n)_t and the strength tau_max = mu max(0, -n.sigma.n) at the
+      // plane. Stick: the no-slip dummy (mirrored velocity, the material's own shear); slide:
+      // the free-slip velocity and a shear that sets the plane's traction to tau_max.
+      const Mat3 s3 = to_matrix(sigma / sum_w);
+      Vec3 n3 = Vec3::Zero();
+      n3.template head<D>() = wall.normal;
+      const Vec<D> traction = (s3 * n3).template head<D>();
+      const Real sigma_nn = traction.dot(wall.normal);
+      const Vec<D> shear = traction - sigma_nn * wall.normal;
+      // the strength at the wall plane, not at the dummy's depth d behind it: the hydrostatic
+      // extrapolation carried sigma_nn to the dummy, the plane's is rho g.n d less compressive
+      const Real depth = (wall.point_at(time_) - xw).dot(wall.normal);
+      const Real sigma_nn_plane = sigma_nn - density_sum / sum_w * g.dot(wall.normal) * depth;
+      const Real tau_max = wall.friction * std::max(Real(0), -sigma_nn_plane);
+      // the slip: the material's velocity averaged with the weights that spread the friction
+      // over it (m_f |n . grad W|), so that on a fixed wall the friction's power, summed over
+      // the material, is -|tau| |slip| sum m_f |n . grad W| per dummy: it never does work
+      Vec<D> slip = (sum_normal_gradient > 0 ? v_gradient_weighted / sum_normal_gradient : v) - vw;
+      slip -= slip.dot(wall.normal) * wall.normal;
+      // the return mapping of explicit contact (Belytschko, Liu & Moran 2000, Sec. 10.4): the
+      // trial traction holds the material's shear and stops the slip of the adjacent row in this
+      // step, s + k slip with k = rho_0 dx / dt; it sticks if that is within the strength, and
+      // slides with the strength along the trial otherwise
+      const Real stopping_stiffness = dt_ > 0 ? rho0 * spec_.spacing / dt_ : 0.0;
+      const Vec<D> trial = shear + stopping_stiffness * slip;
+      const Real trial_size = trial.norm();
+      Vec<D> shear_wall;  // (sigma n)_t the plane transmits
+      if (trial_size <= tau_max) {
+        wall_sticks_[dummy] = 1;
+        shear_wall = shear;
+      } else {
+        wall_sticks_[dummy] = 0;
+        shear_wall = tau_max / trial_size * trial;
+      }
+      // the dummy's shear beyond the mirror image, 2 shear_wall: the pair sum of material and
+      // dummy then carries shear_wall across the plane. It acts as a tangential force only
+      // (the force loop takes 2 shear_wall (n . grad W)): the full tensor's n (2 shear_wall .
+      // grad W) would put the x-derivative of a friction that varies along the wall into the
+      // normal force, behind the plane, and fed back through sigma_nn it grew a surface flutter
+      Eigen::Map<Vec<D>>(wall_friction_shear_.data() + D * dummy) = 2.0 * shear_wall / (rho0 * rho0);
+    }
     Vec<D> vd;
-    if (wall.condition == WallCondition::no_slip) {
+    if (wall.condition == WallCondition::no_slip || (coulomb && wall_sticks_[dummy])) {
       vd = 2.0 * vw - v;
     } else {
       const Vec<D>& n = wall.normal;
@@ -125,7 +179,6 @@ void Simulation<D>::force_loop() {
   const Real h = h_, eta2 = 0.01 * h_ * h_;
   const Real inv_wdx = 1.0 / w_dx_;
   const std::size_t n_walls = spec_.walls.size();
-  const Real dt = dt_;
   const Real kick = 0.5 * (dt_previous_ + dt_);
   auto scaled = [this](std::ptrdiff_t i) {
     return Eigen::Map<const MatD<D>>(stress_over_rho2_.data() + D * D * i);
@@ -140,7 +193,7 @@ void Simulation<D>::force_loop() {
     const MatD<D> si = scaled(i);
     MatD<D> ri = MatD<D>::Zero();
     if constexpr (with_artificial_stress) ri = artificial(i);
-    Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero();
+    Vec<D> a_soil = Vec<D>::Zero(), a_visc = Vec<D>::Zero(), a_fric = Vec<D>::Zero();
     std::array<Vec<D>, kMaxWalls> a_wall;
     for (std::size_t w = 0; w < n_walls; ++w) a_wall[w].setZero();
     for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
@@ -175,26 +228,21 @@ void Simulation<D>::force_loop() {
         a_soil += a_pair;
         a_visc += a_pair_visc;
       } else {
+        // a Coulomb wall's friction: the shear its dummies carry beyond the mirror image, the
+        // work of a sliding dummy's booked as friction, a sticking one's as the wall's (the
+        // reaction of a fixed boundary, as on a no_slip wall: it does reversible work)
+        const std::int32_t dummy = j - p_.n_soil;
+        const Vec<D> a_pair_friction =
+            p_.mass[j] * spec_.walls[p_.wall[j]].normal.dot(grad) *
+            Eigen::Map<const Vec<D>>(wall_friction_shear_.data() + D * dummy);
+        if (wall_sticks_[dummy]) a_wall[p_.wall[j]] += a_pair_friction;
+        else a_fric += a_pair_friction;
         a_wall[p_.wall[j]] += a_pair + a_pair_visc;
       }
     }
     Vec<D> a = a_soil + a_visc + spec_.gravity;
-    Vec<D> a_from_walls = Vec<D>::Zero(), a_fric = Vec<D>::Zero();
-    for (std::size_t w = 0; w < n_walls; ++w) {
-      const WallSpec<D>& wall = spec_.walls[w];
-      a_from_walls += a_wall[w];
-      if (wall.condition != WallCondition::coulomb) continue;
-      const Vec<D>& n = wall.normal;
-      const Real fn = a_wall[w].dot(n);
-      if (fn <= 0) continue;
-      Vec<D> vt = vi - wall_velocity_[w];
-      vt -= vt.dot(n) * n;
-      const Real speed = vt.norm();
-      if (speed > 0) {
-        const Real stick = dt > 0 ? speed / dt : speed;
-        a_fric -= std::min(wall.friction * fn, stick) * vt / speed;
-      }
-    }
+    Vec<D> a_from_walls = Vec<D>::Zero();
+    for (std::size_t w = 0; w < n_walls; ++w) a_from_walls += a_wall[w];
     const Vec<D> a_damp = -nm.damping * vi;
     a += a_from_walls + a_fric + a_damp;
     p_.acceleration.row(i) = a.transpose();

@@ -146,6 +146,10 @@ class Simulation {
   RowBlock<D * D> grad_v_;
   Column volume_;                      ///< m_i / rho_i, for the velocity-gradient pass
   Column density_rate_;                ///< D rho_i / Dt of the SPH continuity equation
+  /// per dummy (row w - n_soil): a Coulomb wall's friction shear over rho_w^2 (a tangential
+  /// vector) and whether it sticks (fill_walls decides, the velocity-only refill reads)
+  RowBlock<D> wall_friction_shear_;
+  std::vector<char> wall_sticks_;
   Column contact_loss_;                ///< per particle, this step (drift)
   Column power_stress_, power_viscous_, power_friction_, power_damping_, power_wall_;
   Real h_ = 0, w_dx_ = 0;

@@ -11,16 +11,19 @@
 //             density of sparse particles at a thinning front; sigma_w / rho_w^2 then ejected them),
 //   velocity  v~ = sum_f v_f W_wf / sum W_wf, then
 //             no_slip:              v_w = 2 v_wall - v~
-//             free_slip / coulomb:  normal part 2 v_wall.n - v~.n, tangential part v~.t.
+//             free_slip, sliding coulomb:  normal part 2 v_wall.n - v~.n, tangential v~.t
+//             (a sticking coulomb dummy mirrors as no_slip).
 // For free_slip and coulomb walls the dummy stress is the mirror image R sigma_w R across the
 // wall plane (R = I - 2 n n^T: no shear traction), the symmetric extension of the material.
 // Forces: the material particle i receives the usual pair forces from the dummies (they are part
-// of the discrete stress divergence near the wall). A coulomb wall adds Coulomb friction
-// opposing the tangential slip velocity, of magnitude min(mu F_n, |v_t| / dt) per unit mass,
-// with F_n the normal component of the summed pair force of that wall (sticking when the slip
-// would reverse within the step). F_n is not the contact traction alone (it contains the
-// particle's own sigma_i / rho_i^2 term and is negative on the second and third rows), so this
-// friction is not Coulomb's law to the percent: docs/method.md, "Walls".
+// of the discrete stress divergence near the wall). A coulomb dummy also applies Coulomb's law to
+// the traction at the plane (docs/method.md, "Walls"): from the average stress carried to the
+// plane, sigma_nn and the shear s = (sigma n)_t, strength tau_max = mu max(0, -sigma_nn). The
+// trial traction s + k slip (k = rho_0 dx / dt stops the adjacent row's slip in the step) within
+// tau_max: it sticks (no_slip velocity, the material's shear s); beyond: it slides (free_slip
+// velocity, tau_max along the trial). The shear beyond the mirror image, 2 tau, acts on each
+// material neighbour f as the tangential force m_w 2 tau / rho_0^2 (n . grad W); the slip is
+// the material velocity averaged with those weights.
 // A no_slip wall is the paper's fixed base: the mirrored velocity and the unmirrored stress
 // make the wall carry the shear of the adjacent material, bounded by its own strength.
 // A wall can move with a prescribed velocity in [motion_start, motion_end) and be removed at
