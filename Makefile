@@ -35,8 +35,15 @@ study: install
 	$(VENV)/bin/snakemake --cores $(CORES) --keep-going --rerun-incomplete --configfile studies/$(STUDY).yaml
 	$(VENV)/bin/snakemake --cores 1 --configfile studies/$(STUDY).yaml --report results/$(STUDY)/report.html
 
+# REF=<revision> (a tag such as v0.1.0, a branch or a commit): this build against that one, the
+# 10k SIMSAND column interleaved round by round in one run (benchmarks/bench_compare.py)
+REF ?=
 bench: install
+ifeq ($(REF),)
 	$(PY) benchmarks/bench_engine.py
+else
+	$(PY) benchmarks/bench_compare.py --ref $(REF)
+endif
 
 # PySPH 1.0b2 from PyPI in its own venv (builds from source, about 10 minutes the first time),
 # then the colliding rings timed in both codes in the same run (benchmarks/bench_peer.py)

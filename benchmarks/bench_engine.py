@@ -5,6 +5,9 @@ split by phase (neighbour search, velocity gradient, stress update, forces, inte
 inside the engine's step). Prints a table and writes results/bench/bench.json.
 
     python benchmarks/bench_engine.py [--repeats 5] [--steps 100] [--quick]
+        [--case simsand:10000 ...] [--threads 1 2] [--json PATH]
+
+`make bench REF=<revision>` times this build against another, side by side (bench_compare.py).
 """
 
 from __future__ import annotations
@@ -86,14 +89,25 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--quick", action="store_true", help="small sizes (smoke test)")
+    ap.add_argument("--case", action="append", default=[], metavar="MODEL:N",
+                    help="only this case (simsand or drucker_prager, about N particles); repeatable")
+    ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--json", type=Path, help="write the results here instead of results/bench/bench.json")
     args = ap.parse_args(argv)
     cases = ([("simsand", 2_500), ("simsand", 10_000), ("simsand", 40_000), ("drucker_prager", 10_000)]
              if not args.quick else [("simsand", 1_000)])
+    if args.case:
+        cases = []
+        for c in args.case:
+            model, _, n = c.partition(":")
+            if model not in ("simsand", "drucker_prager") or not n.isdigit():
+                ap.error(f"--case {c!r}: allowed MODEL:N with MODEL simsand or drucker_prager, N an integer")
+            cases.append((model, int(n)))
     results = []
     print(f"{'case':<24} {'N':>6} {'thr':>3} {'Mps/s':>7} {'Mpairs/s':>8}  "
           + " ".join(f"{p[:10]:>10}" for p in PHASES) + f" {'(rebuild)':>10}")
     for model, n in cases:
-        for threads in (1, 2):
+        for threads in args.threads:
             r = measure(column_scene(model, n), threads, args.steps, args.repeats)
             r.update({"case": f"2D {model} column", "model": model})
             results.append(r)
@@ -104,19 +118,20 @@ def main(argv=None) -> int:
     print(f"Mps/s: 10^6 particle-steps per second, median of {args.repeats} repeats of {args.steps} steps; "
           "Mpairs/s: 10^6 pair visits (pair-list entries per step) per second; phases: share of the wall time; "
           "(rebuild): the part of neighbours spent re-sorting and rebuilding the candidate list")
-    write_results("bench.json", {"results": results})
+    write_results(args.json or "bench.json", {"results": results})
     return 0
 
 
-def write_results(name: str, payload: dict) -> None:
-    """results/bench/<name>, with the command and the machine, written atomically."""
-    out = ROOT / "results" / "bench" / name
+def write_results(name, payload: dict) -> None:
+    """results/bench/<name> (or the path given), with the command and the machine, written
+    atomically."""
+    out = name if isinstance(name, Path) else ROOT / "results" / "bench" / name
     out.parent.mkdir(parents=True, exist_ok=True)
     payload = {"command": " ".join([Path(sys.executable).name] + sys.argv), "machine": machine(), **payload}
     tmp = out.with_suffix(".tmp")
     tmp.write_text(json.dumps(payload, indent=2))
     tmp.replace(out)
-    print(f"written {out.relative_to(ROOT)}")
+    print(f"written {out}")
 
 
 if __name__ == "__main__":
