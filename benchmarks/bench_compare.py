@@ -31,43 +31,58 @@ def git(*args: str) -> str:
                           text=True).stdout.strip()
 
 
+def pip_build(source: Path, home: Path) -> Path:
+    """Build the package at `source` into home/site (a plain, non-editable install of the
+    package alone, with its own CMake build directory home/cmake, incremental)."""
+    site, tmp = home / "site", home / "site.partial"
+    subprocess.run(["rm", "-rf", str(tmp)], check=True)
+    subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(tmp),
+                    "-Cbuild-dir=" + str(home / "cmake"), str(source)], check=True)
+    subprocess.run(["rm", "-rf", str(site)], check=True)
+    tmp.rename(site)
+    return site
+
+
 def build_reference(ref: str) -> Path:
     """The reference's package directory (built on first use): a worktree at the commit, built
-    with this venv's pip and build tools into build/bench-ref/<commit>/site."""
+    into build/bench-ref/<commit>/site."""
     commit = git("rev-parse", "--verify", f"{ref}^{{commit}}")
     home = ROOT / "build" / "bench-ref" / commit
-    site = home / "site"
-    if (site / ".complete").exists():
-        return site
+    if (home / "site" / ".complete").exists():
+        return home / "site"
     src = home / "src"
     if not src.exists():
         git("worktree", "add", "--detach", str(src), commit)
     print(f"building {ref} ({commit[:12]}) in {src.relative_to(ROOT)} (a few minutes, once)", flush=True)
-    tmp = home / "site.partial"
-    subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps",
-                    "--target", str(tmp), "-Cbuild-dir=" + str(home / "cmake"), str(src)], check=True)
-    if site.exists():
-        subprocess.run(["rm", "-rf", str(site)], check=True)
-    tmp.rename(site)
+    site = pip_build(src, home)
     (site / ".complete").write_text(commit + "\n")
     return site
 
 
-def one_round(site: Path | None, particles: int, threads: int, repeats: int, steps: int) -> dict:
-    """One bench_engine measurement in its own process; site = the reference's package dir or
-    None for this build."""
+def build_this() -> Path:
+    """This working tree, built the same way as the reference (an editable development install
+    differs in build options and would be timed instead of the tree)."""
+    print("building this working tree into build/bench-this/", flush=True)
+    return pip_build(ROOT, ROOT / "build" / "bench-this")
+
+
+def one_round(site: Path, particles: int, threads: int, repeats: int, steps: int) -> dict:
+    """One bench_engine measurement in its own process, importing sphsand from `site` only:
+    `python -S` skips the venv's .pth hooks (an editable install's finder would win over
+    PYTHONPATH), the venv's packages come after `site` on the path."""
+    import sysconfig
     env = dict(os.environ)
-    if site is not None:
-        env["PYTHONPATH"] = os.pathsep.join([str(site), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    env["PYTHONPATH"] = os.pathsep.join([str(site), sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]])
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "round.json"
-        subprocess.run([sys.executable, str(BENCH), "--case", f"simsand:{particles}", "--threads",
+        subprocess.run([sys.executable, "-S", str(BENCH), "--case", f"simsand:{particles}", "--threads",
                         str(threads), "--repeats", str(repeats), "--steps", str(steps), "--json", str(out)],
                        check=True, env=env, cwd=tmp, stdout=subprocess.DEVNULL)
         data = json.loads(out.read_text())
     r = data["results"][0]
-    return {"revision": data["machine"]["git_revision"], "rates": r["particle_steps_per_s_all"],
-            "median": r["particle_steps_per_s_median"], "particles": r["particles"]}
+    return {"revision": data["machine"]["git_revision"], "location": data["machine"].get("package", ""),
+            "rates": r["particle_steps_per_s_all"], "median": r["particle_steps_per_s_median"],
+            "particles": r["particles"]}
 
 
 def main(argv=None) -> int:
@@ -80,11 +95,12 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     args = ap.parse_args(argv)
     site = build_reference(args.ref)
+    this_site = build_this()
     report = {"ref": args.ref, "rounds": args.rounds, "cases": []}
     for threads in args.threads:
         cur, ref = [], []
         for k in range(args.rounds):
-            cur.append(one_round(None, args.particles, threads, args.repeats, args.steps))
+            cur.append(one_round(this_site, args.particles, threads, args.repeats, args.steps))
             ref.append(one_round(site, args.particles, threads, args.repeats, args.steps))
             print(f"  {threads} thread(s), round {k + 1}: this {cur[-1]['median'] / 1e6:.3f}, "
                   f"{args.ref} {ref[-1]['median'] / 1e6:.3f} Mps/s", flush=True)
@@ -96,6 +112,9 @@ def main(argv=None) -> int:
                               "rounds": [r["median"] for r in ref]},
                 "ratio_median": statistics.median(ratios), "ratio_min": min(ratios), "ratio_max": max(ratios),
                 "ratios": ratios}
+        for side, rounds, where in (("this", cur, this_site), ("reference", ref, site)):
+            if not all(r["location"].startswith(str(where)) for r in rounds):
+                raise SystemExit(f"the {side} rounds did not import sphsand from {where}: {rounds[0]['location']}")
         report["cases"].append(case)
         print(f"2D SIMSAND column, {case['particles']} particles, {threads} thread(s): this "
               f"({case['this']['revision']}) {case['this']['median'] / 1e6:.3f}, {args.ref} "

@@ -81,7 +81,8 @@ def machine() -> dict:
     except (OSError, StopIteration):
         pass
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
-            "engine": _core.version, "git_revision": _core.git_revision}
+            "engine": _core.version, "git_revision": _core.git_revision,
+            "package": str(Path(_core.__file__).resolve().parent)}
 
 
 def main(argv=None) -> int:
