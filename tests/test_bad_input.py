@@ -114,3 +114,41 @@ def test_workflow_refuses_bad_study_and_writes_nothing(tmp_path):
     assert r.returncode != 0
     assert "grid.e0[1] = 2.5" in r.stdout + r.stderr
     assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.parametrize("options, words", [
+    (["--threads", "0"], ["--threads 0", ">= 1"]),
+    (["--checkpoint-interval", "-5"], ["--checkpoint-interval -5", "> 0"]),
+    (["--out-unwritable"], ["cannot write in"]),
+    (["--out-is-a-directory"], ["is a directory"]),
+])
+def test_cli_checks_its_options_and_the_output_path_before_the_first_step(tmp_path, options, words):
+    """A run whose options or output path are wrong is refused at once (exit 2, nothing written),
+    not after the simulation has run."""
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump(COLUMN))
+    out = tmp_path / "run.nc"
+    if options == ["--out-unwritable"]:
+        options, out = [], Path("/proc/sphsand-test/run.nc")
+    elif options == ["--out-is-a-directory"]:
+        options, out = [], tmp_path / "folder"
+        out.mkdir()
+    r = subprocess.run([sys.executable, "-m", "sphsand", "run", str(scene), "--out", str(out), *options],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    for word in words:
+        assert word in r.stderr
+    assert "step" not in r.stderr  # refused before the engine ran
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["scene.yaml"] + (["folder"] if out.name == "folder" else []))
+
+
+def test_cli_version_and_exit_codes_in_help():
+    from sphsand import __version__
+
+    r = subprocess.run([sys.executable, "-m", "sphsand", "--version"], capture_output=True, text=True)
+    assert r.returncode == 0 and __version__ != "unknown"
+    assert r.stdout.strip().splitlines()[-1] == f"sphsand {__version__}"
+    h = subprocess.run([sys.executable, "-m", "sphsand", "run", "--help"], capture_output=True, text=True).stdout
+    for code in ("0 ", "1 ", "2 ", "143"):
+        assert f"\n  {code}" in h
+    assert "``" not in h

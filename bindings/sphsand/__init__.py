@@ -5,7 +5,12 @@ builds the collapse experiments (`scenes`), runs them (`runner`) and records the
 `io`). The material-point driver is `sphsand.element`.
 """
 
-__version__ = "0.1.0"
+from importlib.metadata import PackageNotFoundError, version
+
+try:  # the version is written once, in pyproject.toml
+    __version__ = version("sphsand")
+except PackageNotFoundError:  # a source tree on sys.path without an install
+    __version__ = "unknown"
 
 from . import _core  # noqa: E402
 from .config import ConfigError, load  # noqa: E402

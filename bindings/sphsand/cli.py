@@ -1,10 +1,8 @@
-"""Command line: ``python -m sphsand run SCENE.yaml --out run.nc``; ``python -m sphsand status
-STUDY.yaml`` for where a study's runs stand.
+"""The sphsand command line: run a scene, check a scene, see where a study stands.
 
-Exit status: 0 run finished, 1 the run failed a guard (the record is written, marked failed),
-2 the scene is invalid (nothing is written), 143 terminated by SIGTERM (a checkpoint is written;
-the same command resumes from it). A run killed outright (SIGKILL) resumes from its last
-periodic checkpoint.
+    python -m sphsand run SCENE.yaml --out run.nc
+    python -m sphsand check SCENE.yaml
+    python -m sphsand status STUDY.yaml
 """
 
 from __future__ import annotations
@@ -12,21 +10,7 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
-import time
 from pathlib import Path
-
-
-def _progress(every_seconds: float = 5.0):
-    log = logging.getLogger("sphsand")
-    last = [0.0]
-
-    def report(steps: int, t: float) -> None:
-        now = time.monotonic()
-        if now - last[0] >= every_seconds:
-            last[0] = now
-            log.info("step %d, t = %.4f s", steps, t)
-
-    return report
 
 
 def _status(study_path: str, results: str | None) -> int:
@@ -58,10 +42,52 @@ def _status(study_path: str, results: str | None) -> int:
     return 0
 
 
+EXIT_CODES = """exit status:
+  0    the run finished (at rest or at run.t_end; the record says which)
+  1    a guard stopped the run (the record is written, marked failed, with the reason)
+  2    invalid scene or option (nothing is written)
+  143  terminated by SIGTERM (a checkpoint is written; the same command resumes from it)
+A run killed outright (SIGKILL) resumes from its last periodic checkpoint."""
+
+
+def _check_options(args) -> str | None:
+    """Every option and the output path, before the first step: the problem, or None."""
+    if args.threads is not None and args.threads < 1:
+        return f"--threads {args.threads}: allowed a whole number >= 1"
+    if args.checkpoint_interval is not None and not args.checkpoint_interval > 0:
+        return f"--checkpoint-interval {args.checkpoint_interval}: allowed a number of seconds > 0"
+    out = Path(args.out)
+    if out.is_dir():
+        return f"--out {args.out}: is a directory; allowed a file path"
+    import os
+    import tempfile
+
+    folder = out.absolute().parent
+    existing = folder
+    while not existing.exists():  # the record's folders are created when it is written
+        existing = existing.parent
+    if not existing.is_dir():
+        return f"--out {args.out}: {existing} is not a folder"
+    try:  # the record is written as a temporary file and renamed: probe the folder it goes in
+        with tempfile.NamedTemporaryFile(dir=existing, prefix=f".{out.name}.", suffix=".probe"):
+            pass
+    except OSError as exc:
+        return f"--out {args.out}: cannot write in {existing} ({exc.strerror})"
+    if out.exists() and not os.access(out, os.W_OK):
+        return f"--out {args.out}: the existing file cannot be replaced"
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="sphsand", description=__doc__.splitlines()[0])
+    from . import __version__
+
+    parser = argparse.ArgumentParser(prog="sphsand", description=__doc__.splitlines()[0],
+                                     epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"sphsand {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    p_run = sub.add_parser("run", help="run a scene and write its NetCDF record")
+    p_run = sub.add_parser("run", help="run a scene and write its NetCDF record", epilog=EXIT_CODES,
+                           formatter_class=argparse.RawDescriptionHelpFormatter,
+                           description="Run a scene and write its NetCDF record, checkpointing as it goes.")
     p_run.add_argument("scene", help="scene YAML file")
     p_run.add_argument("--out", required=True, help="NetCDF record to write (atomically)")
     p_run.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: scene / environment)")
@@ -70,7 +96,7 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("--checkpoint-interval", type=float, default=None,
                        help="wall-clock seconds between checkpoints (default: the scene's run.checkpoint_interval)")
     p_run.add_argument("--no-checkpoint", action="store_true", help="neither write nor resume a checkpoint")
-    p_run.add_argument("--quiet", action="store_true")
+    p_run.add_argument("--quiet", action="store_true", help="log warnings only (no progress lines)")
     p_check = sub.add_parser("check", help="validate a scene and print the resolved config")
     p_check.add_argument("scene")
     p_status = sub.add_parser("status", help="where a study's runs stand: done, checkpointed or pending")
@@ -90,6 +116,11 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         print(f"sphsand: invalid scene: {exc}", file=sys.stderr)
         return 2
+    if args.command == "run":
+        problem = _check_options(args)
+        if problem:
+            print(f"sphsand: invalid option: {problem}", file=sys.stderr)
+            return 2
     if args.command == "check":
         import json
 
@@ -98,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     checkpoint = None if args.no_checkpoint else (args.checkpoint or f"{args.out}.checkpoint.npz")
     runner.terminate_on_sigterm()
     try:
-        outcome = runner.run(scene, progress=_progress(), threads=args.threads, checkpoint=checkpoint,
+        outcome = runner.run(scene, progress=runner.log_progress(5.0), threads=args.threads, checkpoint=checkpoint,
                              checkpoint_interval=args.checkpoint_interval)
     except runner.Terminated as exc:
         print(f"sphsand: {exc}; run again to resume from {checkpoint}", file=sys.stderr)

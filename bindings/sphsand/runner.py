@@ -100,6 +100,23 @@ def terminate_on_sigterm() -> None:
     signal.signal(signal.SIGTERM, handler)
 
 
+def log_progress(every_seconds: float = 60.0, label: str = ""):
+    """A `progress` callback for :func:`run` that logs the step and the simulated time (INFO,
+    logger "sphsand") at most every `every_seconds` of wall time, so that a long run is not
+    silent between its geostatic stage and its end."""
+    log = logging.getLogger("sphsand")
+    last = [wallclock.monotonic()]
+    prefix = f"{label}: " if label else ""
+
+    def report(steps: int, t: float) -> None:
+        now = wallclock.monotonic()
+        if now - last[0] >= every_seconds:
+            last[0] = now
+            log.info("%sstep %d, t = %.4f s", prefix, steps, t)
+
+    return report
+
+
 def run(scene, progress=None, threads: int | None = None, checkpoint=None,
         checkpoint_interval: float | None = None) -> RunOutcome:
     """Runs a scene (path, mapping or ResolvedScene) to rest or t_end. Never raises for a

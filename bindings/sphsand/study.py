@@ -131,7 +131,9 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     With `checkpoint`, the run is checkpointed (and resumed from a matching checkpoint); the
     checkpoint is removed once the record is written."""
     scene = resolve(grid_scene(study, a, e0, variant))
-    outcome = runner.run(scene, threads=threads or study["threads"], checkpoint=checkpoint)
+    label = f"a = {a:g}, e0 = {e0:g}" + (f", {variant}" if variant else "")
+    outcome = runner.run(scene, threads=threads or study["threads"], checkpoint=checkpoint,
+                         progress=runner.log_progress(60.0, label))
     ds = record.build(outcome)
     ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
     if variant is not None:
