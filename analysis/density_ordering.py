@@ -9,7 +9,7 @@ the column's di x hi and the void ratios it ends with.
         --out results/density/a3_5mm.json
 
 One thread per run, runs one after another; the JSON is written atomically at the end (a
-partial set is never left behind). README, Known limitations, quotes the figures.
+partial set is never left behind). docs/validation.md quotes the figures.
 """
 
 from __future__ import annotations

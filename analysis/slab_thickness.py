@@ -10,7 +10,7 @@ in 3D, the symmetry planes), as fractions of the energy released.
         --out results/slab/a1.5_10mm.json
 
 One thread per run, runs one after another; the JSON is written atomically at the end.
-README (*The speed-accuracy trade*, 2D against the 3D slab) quotes the figures.
+docs/validation.md (*Open questions*) quotes the figures.
 """
 
 from __future__ import annotations

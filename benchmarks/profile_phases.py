@@ -1,6 +1,6 @@
 """Milliseconds a step by phase for the bench's 2D SIMSAND column (benchmarks/bench_engine.py's
 scene), the best of three windows of 100 steps after 20 warm-up steps. For profiling work
-between full `make bench` runs; README's "Where the time goes" figures come from it.
+between full `make bench` runs; docs/performance.md's "Where the time goes" figures come from it.
 
     python benchmarks/profile_phases.py [--threads 1] [--particles 10000] [--model simsand]
 """

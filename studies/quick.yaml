@@ -1,5 +1,5 @@
 # The default study (make study): the paper's full grid at a coarse spacing, 8 particles across
-# the base of every column. A quick look: trends, not converged numbers (see README, Performance).
+# the base of every column. A quick look: trends, not converged numbers (docs/validation.md).
 name: quick
 description: "Yin et al. (2018) grid, a x e0, SIMSAND Toyoura sand, 2D plane strain, dx = 12.5 mm"
 scene:

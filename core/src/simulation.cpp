@@ -217,7 +217,7 @@ Real Simulation<D>::stable_dt() const {
   const Real fixed = spec_.numerics.time_step;
   if (fixed > 0) {
     // the acoustic (Courant) limit of the leapfrog with the SPH operator: dt <= h / (c + |v|);
-    // above it the scheme amplifies the shortest waves (measured: README, Numerical stability)
+    // above it the scheme amplifies the shortest waves (measured: docs/method.md, Guards)
     if (signal > 0 && fixed > h_ / signal) {
       std::ptrdiff_t worst = 0;
       for (std::ptrdiff_t i = 0; i < p_.n_soil; ++i)

@@ -126,8 +126,8 @@ void Simulation<D>::fill_walls(bool velocity_only) {
       p_.stress.row(w) = (sigma / sum_w).transpose();
       // the dummies keep the reference density: a Shepard average would take in the low
       // density of sparse particles at a thinning front, and sigma_w / rho_w^2 would then
-      // amplify the wall's push on them (energy-injecting ejections, README "Numerical
-      // stability"); rho_w enters sigma_w / rho_w^2, m_w / rho_w and the viscosity
+      // amplify the wall's push on them (energy-injecting ejections, CHANGELOG.md,
+      // 0.1.0); rho_w enters sigma_w / rho_w^2, m_w / rho_w and the viscosity
       p_.density[w] = rho0;
       p_.wave_speed[w] = c / sum_w;
     }
@@ -298,8 +298,7 @@ void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
       // surface and 0.25 at a right-angled corner, Wendland C2 at h/dx = 1.5). Elsewhere (spray,
       // a thin front, a line of particles) M^-1 amplifies the velocity gradient by up to
       // 1 / sigma_min while the momentum equation keeps the plain gradient: the two are no
-      // longer energy-dual and the flow gains energy (ejected front particles, README
-      // "Numerical stability").
+      // longer energy-dual and the flow gains energy (ejected front particles).
       if (active_[i]) {
         Eigen::SelfAdjointEigenSolver<MatD<D>> eig;
         eig.computeDirect(M.transpose() * M, Eigen::EigenvaluesOnly);
