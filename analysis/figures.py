@@ -14,21 +14,36 @@ from sphsand import io
 from sphsand.plotting import free_surface
 from sphsand.probes import failure_line
 from sphsand.scenes import lube_height, lube_runout
+from sphsand.study import finest
 
 
 def _grid(paths):
     runs = [io.open_record(p) for p in paths]
+    runs = [r.isel(variant=0, drop=True) if "variant" in r.dims else r for r in runs]  # a ladder's rung
     return runs, sorted({float(r.aspect_ratio.values[0]) for r in runs}), sorted({float(r.e0.values[0]) for r in runs})
 
 
 def fig11(paths, out):
-    ds = io.open_record(paths[0])
+    """Final runout and height against a, with Lube's laws. On a spacing ladder: the finest
+    rung's values, and the limits at zero spacing with their error bars where the ladder is in
+    the asymptotic range (convergence_flag 0 or 3)."""
+    full = io.open_record(paths[0])
+    ds = finest(full)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     a_fine = np.linspace(0.3, max(10.0, float(ds.aspect_ratio.max())), 200)
+    dx_label = f" ({float(ds.spacing) * 1000:g} mm)" if "spacing" in full.dims else ""
     for e0 in ds.e0.values:
         p = ds.sel(e0=e0)
-        axes[0].plot(ds.aspect_ratio, p.runout_final, "o-", label=f"e0 = {e0:g}")
-        axes[1].plot(ds.aspect_ratio, p.height_final, "o-", label=f"e0 = {e0:g}")
+        (line,) = axes[0].plot(ds.aspect_ratio, p.runout_final, "o-", label=f"e0 = {e0:g}{dx_label}")
+        axes[1].plot(ds.aspect_ratio, p.height_final, "o-", color=line.get_color(), label=f"e0 = {e0:g}{dx_label}")
+        if "runout_limit" in full:
+            for k, what in enumerate(("runout", "height")):
+                ok = np.isin(full.convergence_flag.sel(quantity=what, e0=e0).values, (0, 3))
+                a_ok = full.aspect_ratio.values[ok]
+                axes[k].errorbar(a_ok, full[f"{what}_limit"].sel(e0=e0).values[ok],
+                                 yerr=full[f"{what}_error"].sel(e0=e0).values[ok], fmt="s", mfc="none",
+                                 color=line.get_color(), capsize=3,
+                                 label=f"e0 = {e0:g}, limit dx -> 0" if k == 0 else None)
     axes[0].plot(a_fine, [lube_runout(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[1].plot(a_fine, [lube_height(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[0].set(xlabel="aspect ratio a", ylabel="(d - di)/di", title="(a) final runout")
@@ -42,7 +57,7 @@ def fig11(paths, out):
 
 
 def fig13_14(paths, out):
-    ds = io.open_record(paths[0])
+    ds = finest(io.open_record(paths[0]))
     shown = [a for a in (0.5, 1.5, 7.0) if a in ds.aspect_ratio.values] or list(ds.aspect_ratio.values[:3])
     fig, axes = plt.subplots(2, len(shown), figsize=(4.2 * len(shown), 6.5), squeeze=False)
     for k, a in enumerate(shown):

@@ -10,7 +10,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from sphsand.richardson import FLAGS
 from sphsand.scenes import lube_height, lube_runout
+from sphsand.study import finest
 
 RUNOUT_RANGES = {"linear": (0.0, 1.8), "transition": (1.8, 2.8), "power": (2.8, np.inf)}
 HEIGHT_RANGES = {"linear": (0.0, 1.15), "power": (1.15, np.inf)}
@@ -20,12 +22,29 @@ def regime(a: float, ranges: dict) -> str:
     return next(k for k, (lo, hi) in ranges.items() if lo <= a < hi)
 
 
-def deviation_table(ds) -> pd.DataFrame:
+def deviation_table(full) -> pd.DataFrame:
+    """Per grid point: the final runout and height (on a spacing ladder, of the finest rung)
+    against Lube's laws; on a ladder also the limits at zero spacing, their deviation from Lube
+    and that deviation's numerical error (the limit's error bar over Lube's value), with the
+    convergence flag. A single-spacing study's deviation carries no numerical error here: see
+    docs/validation.md for the error expected at each spacing."""
+    ds = finest(full)
     rows = []
     for a in ds.aspect_ratio.values:
         for e0 in ds.e0.values:
             p = ds.sel(aspect_ratio=a, e0=e0)
             r, h = float(p.runout_final), float(p.height_final)
+            extra = {}
+            if "runout_limit" in full:
+                q = full.sel(aspect_ratio=a, e0=e0)
+                for what, law in (("runout", lube_runout(float(a))), ("height", lube_height(float(a)))):
+                    extra.update({
+                        f"{what}_limit": float(q[f"{what}_limit"]), f"{what}_error": float(q[f"{what}_error"]),
+                        f"{what}_limit_deviation": float(q[f"{what}_limit"]) / law - 1.0,
+                        f"{what}_limit_deviation_error": float(q[f"{what}_error"]) / law,
+                        f"{what}_order": float(q.convergence_order.sel(quantity=what)),
+                        f"{what}_flag": FLAGS[int(q.convergence_flag.sel(quantity=what))],
+                    })
             rows.append({
                 "aspect_ratio": float(a), "e0": float(e0),
                 "runout": r, "runout_lube": lube_runout(float(a)),
@@ -36,5 +55,6 @@ def deviation_table(ds) -> pd.DataFrame:
                 "height_regime": regime(float(a), HEIGHT_RANGES),
                 "stop_reason": str(p.stop_reason.values),
                 "spacing_m": float(p.spacing), "particles": int(p.particles), "wall_time_s": float(p.wall_time),
+                **extra,
             })
     return pd.DataFrame(rows)

@@ -10,4 +10,3 @@ grid:
   e0: [0.75, 0.85, 0.95, 1.05]
 threads: 2
 mem_mb: 8000
-runtime: 1440

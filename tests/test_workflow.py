@@ -180,3 +180,22 @@ def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "1 of 4 done" in out and "1 checkpointed (12 s so far)" in out
     assert "cpu 1184 s of 2352 s" in out
+
+
+def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
+    """The cost model (sphsand.study.estimated_core_seconds) against the paper grid's measured
+    core-seconds at 2 mm (0.1.0, one thread, e0 = 0.75: 57 / 197 / 375 / 1,169 / 4,397 / 6,333 s
+    at a = 0.5 / 1 / 1.5 / 3 / 7 / 9): within 15 %, the longest first, and every job asks a
+    cluster for more than its estimate but not a day."""
+    from sphsand.study import estimated_core_seconds, grid_points, job_priorities, load_study, runtime_minutes
+
+    study = load_study(ROOT / "studies/paper.yaml")
+    measured = {0.5: 57, 1.0: 197, 1.5: 375, 3.0: 1169, 7.0: 4397, 9.0: 6333}
+    for a, seconds in measured.items():
+        assert estimated_core_seconds(study, a, 0.75) == pytest.approx(seconds, rel=0.15), a
+    prio = job_priorities(study)
+    order = sorted(grid_points(study), key=lambda p: -prio[p])
+    assert order[0].startswith("a9_") and order[-1].startswith("a0.5_")
+    for label, point in grid_points(study).items():
+        minutes = runtime_minutes(study, *point)
+        assert estimated_core_seconds(study, *point) / 60 / study["threads"] < minutes < 24 * 60, label

@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, checkpoint, io, record, runner
+from . import _core, __version__, checkpoint, io, record, richardson, runner
 from .config import ConfigError, fill_defaults, read_yaml, validate
 from .resolve import resolve
 from .scenes import lube_height, lube_runout
@@ -98,6 +99,68 @@ def reference_variant(study: dict, a: float | None = None) -> str | None:
     return min(plain, key=lambda v: v.get("spacing", study["scene"].get("spacing", 1.0)))["name"]
 
 
+def ladder(study: dict) -> list:
+    """The study's spacing ladder, coarse to fine, or [] without one."""
+    return sorted((float(dx) for dx in study.get("resolution", {}).get("ladder", [])), reverse=True)
+
+
+def ladder_variant(dx: float) -> str:
+    return f"dx{dx * 1000:g}mm"
+
+
+def _ladder_variants(study: dict) -> list:
+    return [{"name": ladder_variant(dx), "spacing": dx} for dx in ladder(study)]
+
+
+# The cost model of a grid point, fitted to the paper grid at 2 mm on sphsand 0.1.0 (24 columns,
+# one thread, AMD EPYC): the steps to rest grow as a^0.64 (40,000 at a = 0.5 to 255,000 at a = 9)
+# and with di / dx, and the engine did 0.86 x 10^6 particle-steps per second of one core on
+# whole columns. It orders the jobs (longest first) and sizes their cluster runtime.
+STEPS_AT_A1 = 62_000  # at di / dx = 50 and cfl = 0.2
+PARTICLE_STEPS_PER_CORE_SECOND = 0.86e6
+
+
+def estimated_core_seconds(study: dict, a: float, e0: float, variant: str | None = None) -> float:
+    """The estimated core-seconds of one grid point (see the cost model above)."""
+    scene = grid_scene(study, a, e0, variant)
+    dx = float(scene.get("spacing", 0.005))
+    cfl = float(scene.get("numerics", {}).get("cfl", 0.2))
+    if scene.get("scene") == "channel":
+        ch = scene.get("channel", {})
+        length = float(ch.get("length", 0.2))
+        height = float(ch.get("height", a * length))
+        particles, base, aspect = length * height / dx ** 2, length, height / length
+    else:
+        di = float(scene.get("column", {}).get("base_length", 0.1))
+        particles, base, aspect = a * (di / dx) ** 2, di, a
+        if int(scene.get("dimension", 2)) == 3:
+            particles *= float(scene["column"].get("slab_thickness", 0.05)) / dx
+    steps = STEPS_AT_A1 * aspect ** 0.64 * (base / dx) / 50.0 * (0.2 / cfl) * math.sqrt(base / 0.1)
+    return particles * steps / PARTICLE_STEPS_PER_CORE_SECOND
+
+
+def runtime_minutes(study: dict, a: float, e0: float, variant: str | None = None) -> int:
+    """What a grid point's job asks of a cluster: the study's `runtime`, or three times the
+    cost model's estimate on the study's threads (at least 10 minutes)."""
+    if "runtime" in study:
+        return int(study["runtime"])
+    threads = max(1, int(study.get("threads", 1)))
+    return max(10, math.ceil(3.0 * estimated_core_seconds(study, a, e0, variant) / (60.0 * threads ** 0.9)))
+
+
+def job_priorities(study: dict) -> dict:
+    """{label: priority} for the workflow's scheduler (higher first): on a ladder the coarse
+    rungs first, so that a partial result is useful early; within a rung (and without a
+    ladder) the longest runs first, so that the cores finish together."""
+    points = grid_points(study)
+    cost = {label: estimated_core_seconds(study, *point) for label, point in points.items()}
+    order = sorted(points, key=lambda label: -cost[label])
+    rung = {ladder_variant(dx): k for k, dx in enumerate(ladder(study))}
+    n = len(order)
+    return {label: (len(rung) - rung.get(points[label][2], 0)) * n + (n - order.index(label)) if rung
+            else n - order.index(label) for label in points}
+
+
 def load_study(source, schema: str | Path | None = None) -> dict:
     """Validates a study (path or mapping) and every grid point's scene; returns it with defaults
     filled. `schema`: the study schema file (default: found from the working directory)."""
@@ -105,6 +168,12 @@ def load_study(source, schema: str | Path | None = None) -> dict:
     schema = study_schema(schema)
     validate(study, schema=schema, what="study")
     study = fill_defaults(study, schema)
+    if "resolution" in study:  # the ladder's rungs become the study's variants, coarse first
+        generated = _ladder_variants(study)
+        if study.get("variants", generated) != generated:
+            raise ConfigError("study: resolution.ladder and variants together; allowed: one of the two (a ladder "
+                              "runs every grid point at every spacing)")
+        study["variants"] = generated
     names = [v["name"] for v in study.get("variants", [])]
     if len(set(names)) != len(names):
         raise ConfigError(f"study: variants have repeated names {names}; allowed: unique names")
@@ -283,6 +352,8 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     out_ds["engine_revision"] = (dims2, revision.astype(str), {"long_name": "git revision of the engine that ran the point (its wall time belongs to it)"})
     if v_vals == [None]:
         out_ds = out_ds.isel(variant=0, drop=True)
+    elif ladder(study):
+        out_ds = _with_spacing_dimension(out_ds, study)
     out_ds.attrs.update({"Conventions": "CF-1.8", "title": f"sphsand study {study['name']}",
                          "source": f"sphsand {__version__}", "engine_version": _core.version,
                          "git_revision": _core.git_revision, "study": json.dumps(study, sort_keys=True)})
@@ -293,16 +364,59 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     return out_ds
 
 
+FLAG_ATTRS = {"flag_values": np.array(sorted(richardson.FLAGS), dtype=np.int8),
+              "flag_meanings": " ".join(richardson.FLAGS[k] for k in sorted(richardson.FLAGS))}
+
+
+def _with_spacing_dimension(ds: xr.Dataset, study: dict) -> xr.Dataset:
+    """A ladder study's collapse.nc: the rungs as a `spacing` dimension (coarse to fine), and per
+    grid point the final runout's and height's limit as the spacing goes to zero, their error
+    bars, the observed orders and the flags (sphsand.richardson)."""
+    spacings = np.array(ladder(study))
+    ds = ds.drop_vars("spacing").rename({"variant": "spacing"})
+    ds = ds.assign_coords(spacing=("spacing", spacings, {"units": "m", "long_name": "particle spacing of the ladder's rung"}))
+    shape = (2, ds.sizes["aspect_ratio"], ds.sizes["e0"])
+    limit, error, order = (np.full(shape, np.nan) for _ in range(3))
+    flag = np.zeros(shape, np.int8)
+    for q, name in enumerate(("runout_final", "height_final")):
+        for i in range(shape[1]):
+            for j in range(shape[2]):
+                est = richardson.extrapolate(spacings, ds[name].values[:, i, j])
+                limit[q, i, j], error[q, i, j], order[q, i, j], flag[q, i, j] = est.limit, est.error, est.order, est.flag
+    method = (f"Richardson extrapolation of the three finest rungs, f = f0 + C dx^p; error: the grid convergence "
+              f"index F_s |f_fine - f_next| / (r^p - 1), F_s = {richardson.SAFETY_FACTOR} (Roache 1998); NaN "
+              f"where the flag is not asymptotic (or two_rungs_assumed_order: p = {richardson.ASSUMED_ORDER:g}, "
+              f"F_s = {richardson.SAFETY_FACTOR_TWO_RUNGS:g})")
+    dims = ("aspect_ratio", "e0")
+    for q, what, long in ((0, "runout", "normalized runout (d - di)/di"), (1, "height", "normalized deposit height h/di")):
+        ds[f"{what}_limit"] = (dims, limit[q], {"units": "1", "long_name": f"final {long} extrapolated to zero spacing",
+                                                 "comment": method})
+        ds[f"{what}_error"] = (dims, error[q], {"units": "1", "long_name": f"error bar of {what}_limit (the finest "
+                                                 f"rung's estimated discretisation error)", "comment": method})
+    ds["quantity"] = ("quantity", np.array(["runout", "height"]), {"long_name": "extrapolated quantity"})
+    ds["convergence_order"] = (("quantity",) + dims, order, {"units": "1", "long_name": "observed order of "
+                               "convergence p of the final runout and height over the ladder's three finest rungs"})
+    ds["convergence_flag"] = (("quantity",) + dims, flag, {"long_name": "whether the ladder is in the asymptotic "
+                              "range (0: the limit and error are meaningful)", **FLAG_ATTRS})
+    return ds
+
+
+def finest(ds: xr.Dataset) -> xr.Dataset:
+    """A ladder study's finest rung (the dataset itself without a spacing dimension)."""
+    return ds.sel(spacing=float(ds.spacing.min())) if "spacing" in ds.dims else ds
+
+
 def failures(ds: xr.Dataset) -> list[str]:
     """One line per failed or missing grid point, with its reason (points a variant does not
     run are not listed)."""
     lines = []
-    variants = [str(v) for v in ds.variant.values] if "variant" in ds.dims else [None]
+    axis = "variant" if "variant" in ds.dims else "spacing" if "spacing" in ds.dims else None
+    variants = list(ds[axis].values) if axis else [None]
     for v in variants:
         for a in ds.aspect_ratio.values:
             for e0 in ds.e0.values:
-                p = ds.sel(aspect_ratio=a, e0=e0, **({"variant": v} if v is not None else {}))
+                p = ds.sel(aspect_ratio=a, e0=e0, **({axis: v} if v is not None else {}))
                 if str(p.stop_reason.values) in ("failed", "missing"):
-                    where = f"a = {a:g}, e0 = {e0:g}" + (f", variant {v}" if v is not None else "")
+                    where = f"a = {a:g}, e0 = {e0:g}" + (f", {axis} {v}" if v is not None else "")
                     lines.append(f"{where}: {p.stop_reason.values} {p.error.values}")
     return lines

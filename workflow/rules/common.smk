@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 
 import sphsand
 from sphsand import ConfigError
-from sphsand.study import grid_points, load_study, point_paths
+from sphsand.study import grid_points, job_priorities, ladder, ladder_variant, load_study, point_paths, runtime_minutes
 
 try:
     STUDY = load_study(config, schema=os.path.join(workflow.basedir, "workflow/schemas/study.schema.yaml"))
@@ -17,5 +17,10 @@ RESULTS = f"results/{STUDY['name']}"
 POINTS = grid_points(STUDY)  # {label: (a, e0, variant or None)}
 POINT_FILES = point_paths(RESULTS, "{point}")  # wildcard patterns: record, checkpoint, benchmark, log
 RUNS = expand(POINT_FILES["record"], point=sorted(POINTS))
-VARIANTS = bool(STUDY.get("variants"))
+LADDER = ladder(STUDY)
+VARIANTS = bool(STUDY.get("variants")) and not LADDER  # a ladder's rungs are variants of spacing only
+# the runs the deposit figures draw: on a ladder, its finest rung
+FIGURE_RUNS = expand(POINT_FILES["record"], point=sorted(
+    p for p, (a, e0, v) in POINTS.items() if not LADDER or v == ladder_variant(LADDER[-1])))
+PRIORITY = job_priorities(STUDY)  # coarse rungs first, then the longest runs first
 ENGINE = f"{sphsand._core.version}+{sphsand._core.git_revision}"

@@ -23,7 +23,7 @@ rule fig13_14:
 
 rule fig12:
     input:
-        RUNS,
+        FIGURE_RUNS,
     output:
         report(f"{RESULTS}/figures/fig12_final_deposits.png", category="Figures", caption="../report/fig12.rst"),
     log:
@@ -34,7 +34,7 @@ rule fig12:
 
 rule fig10:
     input:
-        RUNS,
+        FIGURE_RUNS,
     output:
         report(f"{RESULTS}/figures/fig10_plastic_strain.png", category="Figures", caption="../report/fig10.rst"),
     log:
@@ -45,7 +45,7 @@ rule fig10:
 
 rule fig5:
     input:
-        RUNS,
+        FIGURE_RUNS,
     output:
         report(f"{RESULTS}/figures/fig5_channel.png", category="Figures", caption="../report/fig5.rst"),
     log:

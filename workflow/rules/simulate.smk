@@ -10,9 +10,10 @@ rule simulate:
         checkpoint=lambda wc: point_paths(RESULTS, wc.point)["checkpoint"],
         scene=lambda wc: json.dumps(sphsand.study.grid_scene(STUDY, *POINTS[wc.point]), sort_keys=True),
     threads: STUDY["threads"]
+    priority: lambda wc: PRIORITY[wc.point]
     resources:
         mem_mb=STUDY["mem_mb"],
-        runtime=STUDY["runtime"],
+        runtime=lambda wc: runtime_minutes(STUDY, *POINTS[wc.point]),
     benchmark:
         POINT_FILES["benchmark"]
     log:

@@ -48,6 +48,18 @@ properties:
   reference_variant: {type: string, description: "the variant the others are compared with (the finest); default: the one with the smallest spacing"}
   threads: {type: integer, minimum: 1, maximum: 256, default: 1, description: "OpenMP threads per run"}
   mem_mb: {type: integer, minimum: 100, default: 2000}
-  runtime: {type: integer, minimum: 1, default: 120, description: "minutes per run (cluster)"}
+  runtime: {type: integer, minimum: 1, description: "minutes per run asked of a cluster; default: from the cost model of each grid point (sphsand.study.estimated_core_seconds), three times its estimate, at least 10"}
+  resolution:
+    type: object
+    additionalProperties: false
+    required: [ladder]
+    description: "a spacing ladder: every grid point runs at every spacing (coarse first), and collapse.nc gets a spacing dimension and the limit of the final runout and height as the spacing goes to zero, with an error bar, the observed order and a flag (Richardson extrapolation, docs/validation.md); not together with variants"
+    properties:
+      ladder:
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        description: "particle spacings (m), any order; three or more give an observed order"
   t_samples: {type: integer, minimum: 2, maximum: 100000, default: 161, description: "points of the common t/tc axis"}
   t_max: {type: number, exclusiveMinimum: 0, maximum: 100, default: 8.0, description: "end of the common t/tc axis"}
