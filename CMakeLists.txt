@@ -54,6 +54,27 @@ pybind11_add_module(_core MODULE
   bindings/register_models.cpp
   bindings/register_tools.cpp)
 target_link_libraries(_core PRIVATE sphsand_core)
+
+# the engine's identity: a hash of its sources and build options (cmake/engine_identity.cmake),
+# recomputed at every build; checkpoints and the workflow's jobs are keyed by it
+file(GLOB_RECURSE SPHSAND_ENGINE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/core/*.hpp ${CMAKE_SOURCE_DIR}/core/*.cpp
+     ${CMAKE_SOURCE_DIR}/bindings/*.hpp ${CMAKE_SOURCE_DIR}/bindings/*.cpp)
+list(APPEND SPHSAND_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/CMakeLists.txt)
+set(SPHSAND_BUILD_OPTIONS "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION};${CMAKE_BUILD_TYPE};${CMAKE_CXX_FLAGS};${CMAKE_CXX_FLAGS_RELEASE};native=${SPHSAND_NATIVE};ipo=${CMAKE_INTERPROCEDURAL_OPTIMIZATION}")
+string(REPLACE ";" "|" SPHSAND_BUILD_OPTIONS_TEXT "${SPHSAND_BUILD_OPTIONS}")
+string(REPLACE ";" "|" SPHSAND_ENGINE_SOURCES_TEXT "${SPHSAND_ENGINE_SOURCES}")
+set(SPHSAND_IDENTITY_HEADER ${CMAKE_BINARY_DIR}/generated/sphsand_engine_identity.hpp)
+add_custom_target(sphsand_engine_identity
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} "-DSOURCES=${SPHSAND_ENGINE_SOURCES_TEXT}"
+          "-DOPTIONS=${SPHSAND_BUILD_OPTIONS_TEXT}" -DOUTPUT=${SPHSAND_IDENTITY_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/engine_identity.cmake
+  BYPRODUCTS ${SPHSAND_IDENTITY_HEADER}
+  COMMENT "engine identity"
+  VERBATIM)
+add_dependencies(_core sphsand_engine_identity)
+target_include_directories(_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(_core PRIVATE SPHSAND_BUILD_OPTIONS="${SPHSAND_BUILD_OPTIONS_TEXT}")
 if(SPHSAND_NATIVE)
   # both targets, never one: Eigen's fixed-size types change their alignment with the vector
   # width, and a core built for AVX called from bindings built for SSE2 corrupts the heap

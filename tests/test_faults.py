@@ -6,6 +6,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,3 +105,31 @@ def test_uninterrupted_run_with_checkpoints_matches_one_without(reference, tmp_p
     from sphsand import record
 
     assert_same_bits(ref, record.build(out))
+
+
+def test_engine_identity_is_a_hash_of_the_engine_sources_and_build_options():
+    """The identity that keys checkpoints and workflow jobs is recomputed here from the engine's
+    sources (cmake/engine_identity.cmake): it does not depend on the git revision, so a commit
+    that touches no engine source (the documentation, a study) leaves every checkpoint and
+    every finished grid point valid."""
+    import hashlib
+
+    from sphsand import _core
+
+    root = Path(__file__).resolve().parents[1]
+    files = sorted([str(p) for d in ("core", "bindings") for ext in ("*.hpp", "*.cpp") for p in (root / d).rglob(ext)]
+                   + [str(root / "CMakeLists.txt")])
+    text = f"options:{_core.build_options}\n" + "".join(
+        f"{Path(f).relative_to(root)}:{hashlib.sha256(Path(f).read_bytes()).hexdigest()}\n" for f in files)
+    assert _core.engine_identity == hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def test_checkpoint_fingerprint_ignores_execution_settings():
+    from sphsand import checkpoint, resolve
+
+    base = {"scene": "column", "spacing": 0.02, "column": {"aspect_ratio": 1.0},
+            "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}}}
+    fp = checkpoint.fingerprint(resolve(base))
+    other = {**base, "numerics": {"threads": 2, "max_particles": 10_000}, "run": {"checkpoint_interval": 5.0}}
+    assert checkpoint.fingerprint(resolve(other)) == fp
+    assert checkpoint.fingerprint(resolve({**base, "spacing": 0.025})) != fp

@@ -15,6 +15,7 @@ engine; one that does not match the scene being run is never used.
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 import logging
@@ -34,10 +35,25 @@ ENGINE_FIELDS = ("position", "velocity", "acceleration", "stress", "density", "m
                  "wave_speed", "id")
 
 
+# settings of how a run executes, not of what it computes: a checkpoint resumes across them
+EXECUTION_KEYS = {"numerics": ("threads", "max_particles"), "run": ("checkpoint_interval",)}
+
+
+def physics(config: dict) -> dict:
+    """The resolved scene without its execution settings (EXECUTION_KEYS)."""
+    out = copy.deepcopy(config)
+    for block, keys in EXECUTION_KEYS.items():
+        for key in keys:
+            out.get(block, {}).pop(key, None)
+    return out
+
+
 def fingerprint(scene) -> str:
-    """Identity of a resolved scene and the engine build that runs it."""
-    text = json.dumps({"scene": scene.config, "engine": _core.version, "git": _core.git_revision,
-                       "format": FORMAT}, sort_keys=True, default=float)
+    """Identity of a resolved scene's physics and of the engine that runs it (a hash of the
+    engine's sources and build options, not its git revision: a commit of the documentation
+    leaves every checkpoint valid)."""
+    text = json.dumps({"scene": physics(scene.config), "engine": _core.engine_identity, "format": FORMAT},
+                      sort_keys=True, default=float)
     return hashlib.sha256(text.encode()).hexdigest()
 
 

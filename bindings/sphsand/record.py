@@ -87,6 +87,7 @@ def build(outcome) -> xr.Dataset:
         "source": f"sphsand {__version__}",
         "engine_version": _core.version,
         "git_revision": _core.git_revision,
+        "engine_identity": _core.engine_identity,
         "scene": json.dumps(scene.config, sort_keys=True),
         "derived": json.dumps({k: v for k, v in scene.derived.items()}, sort_keys=True, default=float),
         "threads": np.int32(sim.threads),

@@ -356,7 +356,8 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         out_ds = _with_spacing_dimension(out_ds, study)
     out_ds.attrs.update({"Conventions": "CF-1.8", "title": f"sphsand study {study['name']}",
                          "source": f"sphsand {__version__}", "engine_version": _core.version,
-                         "git_revision": _core.git_revision, "study": json.dumps(study, sort_keys=True)})
+                         "git_revision": _core.git_revision, "engine_identity": _core.engine_identity,
+                         "study": json.dumps(study, sort_keys=True)})
     missing = [[v_vals[k], a_vals[i], e_vals[j]] if v_vals != [None] else [a_vals[i], e_vals[j]]
                for k, i, j in sorted(expected - seen)]
     out_ds.attrs["missing_points"] = json.dumps(missing)

@@ -23,4 +23,6 @@ VARIANTS = bool(STUDY.get("variants")) and not LADDER  # a ladder's rungs are va
 FIGURE_RUNS = expand(POINT_FILES["record"], point=sorted(
     p for p, (a, e0, v) in POINTS.items() if not LADDER or v == ladder_variant(LADDER[-1])))
 PRIORITY = job_priorities(STUDY)  # coarse rungs first, then the longest runs first
-ENGINE = f"{sphsand._core.version}+{sphsand._core.git_revision}"
+# the engine's identity (a hash of its sources and build options): a new engine reruns the grid,
+# a commit that touches no engine source does not
+ENGINE = sphsand._core.engine_identity

@@ -1,7 +1,7 @@
 import json
 import sphsand.study
 
-# One job per grid point. The engine version is a param, so a new engine reruns the grid.
+# One job per grid point. The engine's identity is a param, so a new engine reruns the grid.
 rule simulate:
     output:
         POINT_FILES["record"],
