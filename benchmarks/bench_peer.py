@@ -16,9 +16,11 @@ scheme (no XSPH). The comparison is of what each code does per simulated step.
 Timing: each code runs the same scene for two step counts; the throughput is the particle-steps
 of the difference over the difference of the times, so start-up and first-step costs cancel
 (sphsand: wall time of the stepping loop; PySPH: its own "Run took", which excludes its set-up
-and code generation).
+and code generation). The two codes alternate in rounds (sphsand, PySPH, sphsand, ...; 5 by
+default), each round gives one ratio, and the ratio's median and range are printed: a shared
+machine's speed drifts, and identical runs have differed by up to 19 %.
 
-    python benchmarks/bench_peer.py [--pysph .venv-pysph/bin/python] [--steps 200 1200]
+    python benchmarks/bench_peer.py [--pysph .venv-pysph/bin/python] [--steps 200 1200] [--rounds 5]
 """
 
 from __future__ import annotations
@@ -124,26 +126,40 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--pysph", default=str(ROOT / ".venv-pysph/bin/python"), help="python of the PySPH venv")
     ap.add_argument("--steps", type=int, nargs=2, default=(200, 1200))
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=5,
+                    help="interleaved rounds (sphsand, PySPH, sphsand, ...), each one measurement of each code")
     args = ap.parse_args(argv)
+    if args.rounds < 1:
+        ap.error(f"--rounds {args.rounds}: allowed >= 1")
     steps = tuple(args.steps)
     # Absolute, because PySPH runs in a temporary directory; not resolved, because the venv's
     # python is a symlink to the base interpreter and must keep its venv path.
     pysph_python = os.path.abspath(args.pysph)
     results = []
     for threads in (1, 2):
-        ours = time_sphsand(threads, steps, args.repeats)
-        peer = time_pysph(pysph_python, threads, steps, args.repeats)
-        ratio = ours["particle_steps_per_s_median"] / peer["particle_steps_per_s_median"]
-        results += [ours, peer]
-        print(f"threads={threads}: sphsand {ours['particle_steps_per_s_median'] / 1e6:.3f} M particle-steps/s "
-              f"(N={ours['particles']}), PySPH {peer['particle_steps_per_s_median'] / 1e6:.3f} M "
-              f"(N={peer['particles']}): ratio {ratio:.1f}", flush=True)
-        results.append({"threads": threads, "ratio_sphsand_over_pysph": ratio})
+        # a machine's speed drifts (identical runs differed by up to 19 %): the two codes
+        # alternate, round by round, and each round gives one ratio
+        ours, peer = [], []
+        for k in range(args.rounds):
+            ours.append(time_sphsand(threads, steps, 1))
+            peer.append(time_pysph(pysph_python, threads, steps, 1))
+            print(f"  threads={threads}, round {k + 1}: sphsand {ours[-1]['particle_steps_per_s_median'] / 1e6:.3f}, "
+                  f"PySPH {peer[-1]['particle_steps_per_s_median'] / 1e6:.3f} M particle-steps/s", flush=True)
+        ratios = [o["particle_steps_per_s_median"] / p["particle_steps_per_s_median"] for o, p in zip(ours, peer)]
+        med = {name: statistics.median(r["particle_steps_per_s_median"] for r in rows)
+               for name, rows in (("sphsand", ours), ("pysph", peer))}
+        print(f"threads={threads}: sphsand {med['sphsand'] / 1e6:.3f} M particle-steps/s (N={ours[0]['particles']}), "
+              f"PySPH {med['pysph'] / 1e6:.3f} M (N={peer[0]['particles']}): ratio {statistics.median(ratios):.1f} "
+              f"(rounds {min(ratios):.1f}-{max(ratios):.1f})", flush=True)
+        results.append({"threads": threads, "sphsand_median": med["sphsand"], "pysph_median": med["pysph"],
+                        "sphsand_rounds": [o["particle_steps_per_s_median"] for o in ours],
+                        "pysph_rounds": [p["particle_steps_per_s_median"] for p in peer],
+                        "ratios": ratios, "ratio_sphsand_over_pysph": statistics.median(ratios),
+                        "ratio_min": min(ratios), "ratio_max": max(ratios)})
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from bench_engine import write_results
 
-    write_results("bench_peer.json", {"steps": steps, "repeats": args.repeats, "scene": rings_scene(),
+    write_results("bench_peer.json", {"steps": steps, "rounds": args.rounds, "scene": rings_scene(),
                                       "results": results})
     return 0
 
