@@ -6,7 +6,7 @@ STUDY   ?= quick
 CORES   ?= 2
 SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not -name '*.pyc' 2>/dev/null)
 
-.PHONY: install dev test test-slow study bench bench-peer clean
+.PHONY: install dev test test-slow test-unit study bench bench-peer clean
 
 install: $(VENV)/.installed
 
@@ -29,6 +29,10 @@ test: install
 
 test-slow: install
 	$(PY) -m pytest -q --runslow -m slow
+
+# the unit tier alone (tests/conftest.py): under a minute
+test-unit: install
+	$(PY) -m pytest -q -m unit
 
 # the default study end to end: every grid point, collapse.nc, figures, report.html
 study: install

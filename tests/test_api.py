@@ -13,7 +13,7 @@ import yaml
 
 from sphsand import Simulation, io, run
 
-from scenes import block, wall
+from scene_builders import block, wall
 
 DP = {"model": "drucker_prager", "set": "bui2008_aluminium"}
 

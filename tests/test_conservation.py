@@ -7,7 +7,7 @@ import pytest
 
 from sphsand import Simulation
 
-from scenes import ELASTIC, block
+from scene_builders import ELASTIC, block
 
 
 # n = 4 takes the force loop's fourth-power form, n = 3 the general pow() form

@@ -5,7 +5,7 @@ import pytest
 
 from sphsand import Simulation
 
-from scenes import block, wall
+from scene_builders import block, wall
 
 E, NU, RHO = 1.0e6, 0.25, 1000.0
 K, G = E / (3 * (1 - 2 * NU)), E / (2 * (1 + NU))

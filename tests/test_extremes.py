@@ -8,7 +8,7 @@ import pytest
 
 from sphsand import ConfigError, Simulation, _core, resolve, runner
 
-from scenes import ELASTIC
+from scene_builders import ELASTIC
 
 
 def test_single_particle_free_fall_follows_g_t2_over_2():

@@ -29,10 +29,7 @@ _references = {}
 def reference(sort_interval):
     """The candidates rebuilt every step (skin 0), one thread."""
     if sort_interval not in _references:
-        try:
-            _references[sort_interval] = collapse(0.0, 1, sort_interval)
-        finally:
-            _core.set_num_threads(2)
+        _references[sort_interval] = collapse(0.0, 1, sort_interval)
     return _references[sort_interval]
 
 
@@ -41,10 +38,7 @@ def reference(sort_interval):
 @pytest.mark.parametrize("skin,threads,sort_interval,min_builds",
                          [(0.1, 1, 10, 40), (0.5, 2, 10, 40), (0.02, 2, 0, 3), (0.3, 1, 0, 1)])
 def test_skin_gives_identical_results(skin, threads, sort_interval, min_builds):
-    try:
-        fields, builds, pairs = collapse(skin, threads, sort_interval)
-    finally:
-        _core.set_num_threads(2)
+    fields, builds, pairs = collapse(skin, threads, sort_interval)
     ref_fields, ref_builds, ref_pairs = reference(sort_interval)
     assert ref_builds == 400 and min_builds <= builds < ref_builds / 5, (ref_builds, builds)
     assert pairs == ref_pairs

@@ -7,7 +7,7 @@ import pytest
 
 from sphsand import Simulation
 
-from scenes import block
+from scene_builders import block
 
 A2 = np.array([[0.3, -1.1], [0.7, 0.2]])
 A3 = np.array([[0.3, -1.1, 0.4], [0.7, 0.2, -0.5], [-0.6, 0.9, 0.1]])

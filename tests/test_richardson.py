@@ -58,7 +58,7 @@ def test_flags_are_documented_in_order():
 
 
 @pytest.fixture(scope="module")
-def ladder_result(tmp_path_factory):
+def ladder_result(tmp_path_factory):  # the workflow tier's part of this module
     tmp = tmp_path_factory.mktemp("ladder")
     name = "pytest_ladder"
     shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
@@ -76,6 +76,7 @@ def ladder_result(tmp_path_factory):
     shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
 
 
+@pytest.mark.workflow
 def test_a_ladder_through_the_workflow(ladder_result):
     results, log = ladder_result
     assert sorted(p.name for p in (results / "runs").glob("*.nc")) == [

@@ -139,6 +139,7 @@ def test_halving_the_increment_changes_the_curves_by_less_than_1_percent(e0):
     assert np.max(np.abs(a.e - b.e)) < 0.01 * float(np.abs(b.e - e0).max())
 
 
+@pytest.mark.physics  # thousands of updates: the longest of the module, kept out of the unit tier
 def test_random_increments_from_random_admissible_states(toyoura, rng):
     """100,000 random strain increments (up to 1e-3 per component, any direction, including
     strong extension that unloads to the apex) from random admissible states: no NaN, and

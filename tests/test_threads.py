@@ -6,7 +6,7 @@ import numpy as np
 
 from sphsand import Simulation, _core
 
-from scenes import block, wall
+from scene_builders import block, wall
 
 
 def collapse(threads):
@@ -26,11 +26,8 @@ def collapse(threads):
 
 
 def test_bitwise_identical_1_and_2_threads():
-    try:
-        one = collapse(1)
-        two = collapse(2)
-    finally:
-        _core.set_num_threads(2)
+    one = collapse(1)
+    two = collapse(2)
     for name in one:
         assert np.array_equal(one[name], two[name]), name
     assert np.abs(one["velocity"]).max() > 0  # something happened
