@@ -158,7 +158,7 @@ def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
     study_file = tmp_path / "tiny.yaml"
     study_file.write_text(yaml.safe_dump({**TINY, "scene": {**TINY["scene"], "run": {
         "t_end": 0.02, "geostatic": {"max_time": 0.2}}}}))
-    study = load_study(study_file, schema=ROOT / "workflow/schemas/study.schema.yaml")
+    study = load_study(study_file)
     results = tmp_path / "results"
     run_point(study, 0.5, 0.75, results / "runs" / "a0.5_e0.75.nc")
     sim = Simulation(grid_scene(study, 1.0, 1.05))
@@ -199,3 +199,11 @@ def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
     for label, point in grid_points(study).items():
         minutes = runtime_minutes(study, *point)
         assert estimated_core_seconds(study, *point) / 60 / study["threads"] < minutes < 24 * 60, label
+
+
+def test_status_works_from_any_directory(tmp_path):
+    """The study schema ships with the package: `sphsand status` needs no repository around it."""
+    r = subprocess.run([sys.executable, "-m", "sphsand", "status", str(ROOT / "studies/quick.yaml"),
+                        "--results", str(tmp_path / "none")], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("pending") == 24 and "0 of 24 done" in r.stdout

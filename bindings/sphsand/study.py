@@ -1,7 +1,7 @@
 """Studies: a grid of aspect ratio a x initial void ratio e0 over one scene template.
 
 Used by the Snakemake workflow (workflow/) and directly:
-  load_study(path) -> validated study (the study schema, workflow/schemas/study.schema.yaml,
+  load_study(path) -> validated study (the study schema, sphsand/schemas/study.schema.yaml,
                       and the scene schema for every grid point)
   grid_scene(study, a, e0) -> the scene of one grid point
   run_point(study, a, e0, out) -> runs it, writes the per-run record atomically
@@ -28,12 +28,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def study_schema(path: str | Path | None = None) -> dict:
-    candidates = [Path(path)] if path else [Path.cwd() / "workflow/schemas/study.schema.yaml",
-                                           ROOT / "workflow/schemas/study.schema.yaml"]
-    for c in candidates:
-        if c.is_file():
-            return yaml.safe_load(c.read_text())
-    raise ConfigError("study schema workflow/schemas/study.schema.yaml not found (run from the repository)")
+    """The study schema: the package's (schemas/study.schema.yaml, the one the workflow uses
+    too), or the file given."""
+    source = Path(path) if path else Path(__file__).resolve().parent / "schemas" / "study.schema.yaml"
+    if not source.is_file():
+        raise ConfigError(f"study schema {source} not found")
+    return yaml.safe_load(source.read_text())
 
 
 def point_label(a: float, e0: float, variant: str | None = None) -> str:
@@ -163,7 +163,7 @@ def job_priorities(study: dict) -> dict:
 
 def load_study(source, schema: str | Path | None = None) -> dict:
     """Validates a study (path or mapping) and every grid point's scene; returns it with defaults
-    filled. `schema`: the study schema file (default: found from the working directory)."""
+    filled. `schema`: the study schema file (default: the package's)."""
     study = read_yaml(source, what="study") if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
     schema = study_schema(schema)
     validate(study, schema=schema, what="study")

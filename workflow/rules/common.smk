@@ -10,7 +10,7 @@ from sphsand import ConfigError
 from sphsand.study import grid_points, job_priorities, ladder, ladder_variant, load_study, point_paths, runtime_minutes
 
 try:
-    STUDY = load_study(config, schema=os.path.join(workflow.basedir, "workflow/schemas/study.schema.yaml"))
+    STUDY = load_study(config)  # the package's study schema, the one `sphsand status` uses
 except ConfigError as exc:
     raise WorkflowError(f"invalid study: {exc}") from None
 RESULTS = f"results/{STUDY['name']}"

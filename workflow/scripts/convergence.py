@@ -7,7 +7,7 @@ import matplotlib
 import xarray as xr
 
 matplotlib.use("Agg")
-sys.path.insert(0, str(Path.cwd()))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # the repository: analysis/
 from analysis.convergence import pareto_plot, table  # noqa: E402
 from sphsand.study import load_study, reference_variant  # noqa: E402
 

@@ -2,7 +2,7 @@
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path.cwd()))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # the repository: analysis/
 from analysis.lube import deviation_table  # noqa: E402
 from sphsand import io  # noqa: E402
 

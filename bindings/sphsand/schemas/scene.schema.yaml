@@ -1,6 +1,6 @@
 # Scene schema of sphsand (JSON Schema 2020-12, written in YAML). The single place where every
 # scene key is typed, ranged and documented; the Python boundary (sphsand.config) and the
-# Snakemake workflow (workflow/schemas/study.schema.yaml refers to it) validate against it.
+# Snakemake workflow (study.schema.yaml beside it refers to it) validate against it.
 # Units: SI (m, s, kg, Pa); angles in degrees.
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: sphsand scene

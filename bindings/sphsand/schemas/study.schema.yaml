@@ -1,7 +1,7 @@
 # Study schema (JSON Schema 2020-12 in YAML): a grid of aspect ratio x initial void ratio over
 # one scene template. The scene of every grid point is then validated against the scene
-# schema of the Python package (bindings/sphsand/schemas/scene.schema.yaml) by
-# sphsand.study, the same validation `python -m sphsand run` applies.
+# schema beside this file (scene.schema.yaml) by sphsand.study, the same validation
+# `python -m sphsand run` applies. The Snakemake workflow and `sphsand status` both use this file.
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: sphsand study
 type: object
