@@ -38,6 +38,7 @@ properties:
   walls:
     type: array
     maxItems: 8
+    description: "rigid planar walls of dummy particles (at most 8); a template builds its own"
     items: {$ref: "#/$defs/wall"}
     default: []
   column: {$ref: "#/$defs/column"}
@@ -85,14 +86,14 @@ $defs:
     additionalProperties: false
     properties:
       youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
-      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
 
   drucker_prager:
     type: object
     additionalProperties: false
     properties:
       youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
-      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
       friction_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "phi (deg)"}
       dilatancy_angle: {type: number, minimum: 0, exclusiveMaximum: 90, default: 0, description: "psi (deg), <= phi"}
       cohesion: {type: number, minimum: 0, default: 0, description: "c (Pa)"}
@@ -116,11 +117,11 @@ $defs:
       initial_void_ratio: {type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2, description: "e0"}
       min_pressure: {type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "stiffness floor p_min (Pa)"}
       tension_cutoff: {type: number, minimum: 0, maximum: 1.0e5, description: "apex p_t (Pa)"}
-      void_ratio_lower: {type: number, exclusiveMinimum: 0, maximum: 2.9}
-      void_ratio_upper: {type: number, exclusiveMinimum: 0, maximum: 2.9}
-      yield_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
-      max_substep_strain: {type: number, exclusiveMinimum: 0, maximum: 0.1}
-      max_iterations: {type: integer, minimum: 1, maximum: 1000}
+      void_ratio_lower: {type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or above this (-)"}
+      void_ratio_upper: {type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or below this (-)"}
+      yield_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "convergence of the return mapping: |f| below this times max(p', p_min) (-)"}
+      max_substep_strain: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "a step's strain increment is split into sub-steps of at most this per component (-)"}
+      max_iterations: {type: integer, minimum: 1, maximum: 1000, description: "iterations of the cutting-plane fallback return (the Newton return stops at 12 and hands over to it)"}
 
   body:
     type: object
@@ -136,10 +137,11 @@ $defs:
         description: "2D disc (lattice points within the radius), or a ring with inner_radius"
         properties:
           centre: {$ref: "#/$defs/point"}
-          radius: {type: number, exclusiveMinimum: 0}
+          radius: {type: number, exclusiveMinimum: 0, description: "outer radius (m)"}
           inner_radius: {type: number, minimum: 0, default: 0, description: "points at distance >= inner_radius from the centre (a ring)"}
       box:
         type: object
+        description: "an axis-aligned box from lower to upper (m), filled on the lattice"
         additionalProperties: false
         required: [lower, upper]
         properties:
@@ -153,7 +155,7 @@ $defs:
     additionalProperties: false
     required: [name, normal, span]
     properties:
-      name: {type: string, minLength: 1}
+      name: {type: string, minLength: 1, description: "the wall's name (records and messages)"}
       normal: {$ref: "#/$defs/point", description: "unit normal pointing into the material"}
       span:
         type: array
@@ -161,14 +163,14 @@ $defs:
         maxItems: 2
         items: {$ref: "#/$defs/point"}
         description: "two opposite corners of the wall on its plane (m)"
-      condition: {enum: [no_slip, free_slip, coulomb], default: coulomb}
+      condition: {enum: [no_slip, free_slip, coulomb], default: coulomb, description: "no_slip: a fixed boundary of the material (mirrored velocity, the material's shear); free_slip: a symmetry plane; coulomb: a rigid plate with Coulomb friction `friction` (docs/method.md, Walls)"}
       friction: {type: number, minimum: 0, maximum: 10, default: 0.28, description: "Coulomb mu"}
       velocity: {$ref: "#/$defs/point", description: "prescribed velocity (m/s), default zero"}
       motion_start: {type: number, minimum: 0, default: 0, description: "time the motion starts (s, after release)"}
-      motion_end: {type: [number, "null"], minimum: 0, default: null}
+      motion_end: {type: [number, "null"], minimum: 0, default: null, description: "time the prescribed motion stops (s); null: never"}
       removal_time: {type: [number, "null"], minimum: 0, default: null, description: "time the wall is removed (s, after release)"}
       layers: {type: integer, minimum: 1, maximum: 8, default: 3, description: "dummy particle layers"}
-      role: {enum: [fixed, gate], default: fixed, description: "a gate is closed during the geostatic stage and released afterwards"}
+      role: {enum: [fixed, gate], default: fixed, description: "a label of what the wall is for, carried into the record; it changes nothing: a wall's behaviour comes from velocity, motion_start, motion_end and removal_time (times count from the release, so every wall stands during the geostatic stage)"}
 
   column:
     type: object
@@ -189,8 +191,8 @@ $defs:
     additionalProperties: false
     description: "rectangular channel of Bui et al. (2008): the right wall moves away"
     properties:
-      length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.2}
-      height: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1}
+      length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.2, description: "length of the block (m)"}
+      height: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "height of the block (m); a study's grid sets it to a x length"}
       wall_speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "m/s"}
       runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, default: 2.5, description: "base length ahead of the moving wall in units of length"}
       wall_friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the fixed and the moving wall (-); default tan(phi_c/2)"}
@@ -212,7 +214,7 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      mode: {enum: [remove, lift, slide], default: remove}
+      mode: {enum: [remove, lift, slide], default: remove, description: "remove: the gate vanishes at t = 0; lift: it rises at `speed`; slide: it moves away horizontally at `speed`"}
       speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "lift/slide speed (m/s)"}
 
   numerics:
@@ -220,17 +222,17 @@ $defs:
     additionalProperties: false
     default: {}
     properties:
-      kernel: {enum: [wendland_c2, cubic_spline], default: wendland_c2}
+      kernel: {enum: [wendland_c2, cubic_spline], default: wendland_c2, description: "smoothing kernel"}
       h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.5, description: "smoothing length ratio h/dx"}
-      cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
-      force_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25}
+      cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "time step factor: dt = cfl h / max(c + |v|) (-)"}
+      force_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, description: "force criterion of the time step: dt <= force_factor sqrt(h / max|a|) (-)"}
       max_dt: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "upper bound of dt (s)"}
       time_step: {type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null, description: "fixed time step (s) instead of the adaptive one (cfl, force_factor, max_dt); checked every step against the acoustic limit h/(c+|v|): the run stops (refused at the start) when it exceeds it"}
-      viscosity_alpha: {type: number, minimum: 0, maximum: 10, default: 0.1}
-      viscosity_beta: {type: number, minimum: 0, maximum: 10, default: 0.0}
-      artificial_stress: {type: boolean, default: false}
-      artificial_stress_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.3}
-      artificial_stress_exponent: {type: number, minimum: 1, maximum: 10, default: 4.0}
+      viscosity_alpha: {type: number, minimum: 0, maximum: 10, default: 0.1, description: "Monaghan artificial viscosity, linear term (-)"}
+      viscosity_beta: {type: number, minimum: 0, maximum: 10, default: 0.0, description: "Monaghan artificial viscosity, quadratic term (-)"}
+      artificial_stress: {type: boolean, default: false, description: "the artificial stress of Gray, Monaghan & Swift (2001) against the tensile instability"}
+      artificial_stress_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.3, description: "its factor epsilon (-)"}
+      artificial_stress_exponent: {type: number, minimum: 1, maximum: 10, default: 4.0, description: "its exponent n on W(r) / W(dx) (-)"}
       gradient_correction: {type: boolean, default: true, description: "Bonet & Lok (1999) corrected velocity gradient (objective under rigid rotation near free surfaces)"}
       correction_floor: {type: number, minimum: 0, maximum: 1, default: 0.2, description: "the Bonet-Lok correction applies where the smallest singular value of the moment matrix M is at least this (M = I with a full support, 0.5 at a flat free surface, 0.25 at a corner); below it the plain gradient (an ill-conditioned correction feeds energy into thin fronts and spray)"}
       damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
@@ -246,7 +248,7 @@ $defs:
     properties:
       t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e4, default: 1.0, description: "end time (s, after release)"}
       output_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 0.01, description: "time-series interval (s)"}
-      max_steps: {type: integer, minimum: 1, maximum: 1000000000000, default: 1000000000}
+      max_steps: {type: integer, minimum: 1, maximum: 1000000000000, default: 1000000000, description: "the run stops after this many steps (stop reason max_steps)"}
       checkpoint_interval: {type: number, minimum: 0, maximum: 1.0e6, default: 600, description: "wall-clock seconds between checkpoints of the release stage, written at output times when the run has a checkpoint path (CLI --checkpoint, the workflow); 0 = only on SIGTERM"}
       geostatic:
         type: object
@@ -261,7 +263,7 @@ $defs:
         additionalProperties: false
         description: "stop at rest: KE below fraction * released potential energy for hold_time"
         properties:
-          fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
+          fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4, description: "kinetic energy below this fraction of the released potential energy counts as rest (-)"}
           hold_time: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.1, description: "s"}
       energy_growth_limit: {type: number, exclusiveMinimum: 0, default: 0.05, description: "guard: KE may exceed the released PE by at most this fraction"}
 
@@ -271,4 +273,4 @@ $defs:
     default: {}
     properties:
       snapshots: {type: array, items: {type: number, minimum: 0}, default: [], description: "snapshot times (s, after release)"}
-      final_snapshot: {type: boolean, default: true}
+      final_snapshot: {type: boolean, default: true, description: "add the final state to the snapshots"}
