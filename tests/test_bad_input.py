@@ -152,3 +152,21 @@ def test_cli_version_and_exit_codes_in_help():
     for code in ("0 ", "1 ", "2 ", "143"):
         assert f"\n  {code}" in h
     assert "``" not in h
+
+
+@pytest.mark.parametrize("scene, words", [
+    ({k: v for k, v in COLUMN.items() if k != "scene"}, ["scene.scene = None", "'column' or 'channel'"]),
+    ({**COLUMN, "scene": "custom"}, ["scene.scene = 'custom'", "custom scene has none"]),
+    ({**COLUMN, "material": {"model": "drucker_prager", "set": "bui2008_aluminium"}},
+     ["scene.material.model = 'drucker_prager'", "initial void ratio"]),
+])
+def test_a_study_refuses_what_it_would_silently_ignore(scene, words):
+    """A study grids a and e0 over a SIMSAND template: a scene without a template would have
+    become a column, a custom scene would have ignored a, another model would have ignored e0."""
+    from sphsand import ConfigError
+    from sphsand.study import load_study
+
+    with pytest.raises(ConfigError) as info:
+        load_study({**STUDY, "scene": scene})
+    for word in words:
+        assert word in str(info.value)

@@ -70,8 +70,7 @@ def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> 
         for block in ("column", "channel"):  # the template's block, key by key (base, gate, walls)
             if block in v:
                 scene[block] = {**scene.get(block, {}), **copy.deepcopy(v[block])}
-    if scene.get("scene", "column") == "column":
-        scene["scene"] = "column"
+    if scene["scene"] == "column":
         scene.setdefault("column", {})["aspect_ratio"] = float(a)
     elif scene["scene"] == "channel":  # the grid's a = height / length of the block
         channel = scene.setdefault("channel", {})
@@ -168,6 +167,14 @@ def load_study(source, schema: str | Path | None = None) -> dict:
     schema = study_schema(schema)
     validate(study, schema=schema, what="study")
     study = fill_defaults(study, schema)
+    template = study["scene"].get("scene")
+    if template not in ("column", "channel"):
+        raise ConfigError(f"study: scene.scene = {template!r}; allowed: 'column' or 'channel' (a study varies "
+                          "the template's aspect ratio; a custom scene has none)")
+    model = study["scene"].get("material", {}).get("model")
+    if model != "simsand":
+        raise ConfigError(f"study: scene.material.model = {model!r} with grid.e0 = {study['grid']['e0']}; allowed: "
+                          "'simsand' (the grid's e0 is SIMSAND's initial void ratio; no other model has one)")
     if "resolution" in study:  # the ladder's rungs become the study's variants, coarse first
         generated = _ladder_variants(study)
         if study.get("variants", generated) != generated:
