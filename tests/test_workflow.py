@@ -75,14 +75,18 @@ def test_combined_dataset_structure(tiny_result):
 
 
 def test_notebook_executes(tiny_result, tmp_path):
+    """analysis/example.ipynb, the users' example, runs on a study's collapse.nc and draws its
+    figures and table."""
     import nbformat
     from nbclient import NotebookClient
 
     nb = nbformat.read(ROOT / "analysis" / "example.ipynb", as_version=4)
     os.environ["SPHSAND_COLLAPSE"] = str(tiny_result / "collapse.nc")
-    os.environ["SPHSAND_FIGURE"] = str(tmp_path / "fig.png")
-    NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(ROOT)}}).execute()
-    assert (tmp_path / "fig.png").stat().st_size > 0
+    NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
+    assert not [o for o in outputs if o.output_type == "error"]
+    assert sum("image/png" in o.get("data", {}) for o in outputs) == 2
+    assert "runout / Lube" in str(nb.cells[-1].outputs[0]["data"]["text/plain"])
 
 
 def test_failed_run_is_reported_with_its_grid_point(tmp_path):
