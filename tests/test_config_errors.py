@@ -58,3 +58,27 @@ def test_good_scene_resolves():
     s = resolve(GOOD)
     assert s.derived["n_particles"] == 20 * 10
     assert s.config["numerics"]["kernel"] == "wendland_c2"
+
+
+def test_every_scene_key_has_a_description():
+    """A user reads the schema as the reference of the scene: no key without its description."""
+    from sphsand.config import scene_schema
+
+    missing = []
+
+    def walk(node, path):
+        if not isinstance(node, dict):
+            return
+        for key, sub in node.get("properties", {}).items():
+            if isinstance(sub, dict) and "description" not in sub and "$ref" not in sub:
+                missing.append(".".join(path + [key]))
+            walk(sub, path + [key])
+        for name, sub in node.get("$defs", {}).items():
+            walk(sub, [name])
+        for key in ("items", "oneOf", "anyOf"):
+            subs = node.get(key, [])
+            for sub in subs if isinstance(subs, list) else [subs]:
+                walk(sub, path)
+
+    walk(scene_schema(), [])
+    assert not missing, missing
