@@ -18,8 +18,8 @@ SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 TINY = yaml.safe_load((ROOT / "tests/data/tiny_study.yaml").read_text())
 
 
-def snakemake(*args, cwd=ROOT, check=True):
-    r = subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True)
+def snakemake(*args, cwd=ROOT, check=True, env=None):
+    r = subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, env=env)
     if check:
         assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return r
@@ -44,7 +44,8 @@ def tiny_result(tmp_path_factory):
     name = "pytest_tiny"
     shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
     path = study_file(tmp, name)
-    snakemake("--cores", "2", "--configfile", str(path))
+    # a progress line every 0.2 s of wall time (a job's default is every minute)
+    snakemake("--cores", "2", "--configfile", str(path), env={**os.environ, "SPHSAND_PROGRESS_SECONDS": "0.2"})
     snakemake("--cores", "1", "--configfile", str(path), "--report", f"results/{name}/report.html")
     yield ROOT / "results" / name
     shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
@@ -72,6 +73,13 @@ def test_combined_dataset_structure(tiny_result):
         for name in ds.data_vars:
             assert "long_name" in ds[name].attrs, name
         assert ds.t.attrs["units"] == "1"
+
+
+def test_a_job_logs_its_progress(tiny_result):
+    log = (tiny_result / "logs" / "a1_e1.05.log").read_text()
+    lines = [line for line in log.splitlines() if "steps/s" in line]
+    assert len(lines) >= 2, log[-2000:]
+    assert "a = 1, e0 = 1.05: step" in lines[-1] and "t/tc = " in lines[-1] and "% of t_end" in lines[-1]
 
 
 def test_notebook_executes(tiny_result, tmp_path):

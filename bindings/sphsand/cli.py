@@ -129,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     checkpoint = None if args.no_checkpoint else (args.checkpoint or f"{args.out}.checkpoint.npz")
     runner.terminate_on_sigterm()
     try:
-        outcome = runner.run(scene, progress=runner.log_progress(5.0), threads=args.threads, checkpoint=checkpoint,
+        outcome = runner.run(scene, progress=runner.log_progress(5.0, scene=scene), threads=args.threads, checkpoint=checkpoint,
                              checkpoint_interval=args.checkpoint_interval)
     except runner.Terminated as exc:
         print(f"sphsand: {exc}; run again to resume from {checkpoint}", file=sys.stderr)

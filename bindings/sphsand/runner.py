@@ -100,19 +100,40 @@ def terminate_on_sigterm() -> None:
     signal.signal(signal.SIGTERM, handler)
 
 
-def log_progress(every_seconds: float = 60.0, label: str = ""):
-    """A `progress` callback for :func:`run` that logs the step and the simulated time (INFO,
-    logger "sphsand") at most every `every_seconds` of wall time, so that a long run is not
-    silent between its geostatic stage and its end."""
+def log_progress(every_seconds: float = 60.0, label: str = "", scene=None):
+    """A `progress` callback for :func:`run` that logs (INFO, logger "sphsand") at most every
+    `every_seconds` of wall time the step, the simulated time (with `scene`, a ResolvedScene:
+    also t/tc and the share of run.t_end), the steps per second since the last line and the
+    wall time left to t_end at that pace (an upper bound: a run stops earlier at rest). The
+    environment variable SPHSAND_PROGRESS_SECONDS overrides the interval."""
+    import os
+
+    every = float(os.environ.get("SPHSAND_PROGRESS_SECONDS", every_seconds))
     log = logging.getLogger("sphsand")
-    last = [wallclock.monotonic()]
     prefix = f"{label}: " if label else ""
+    tc = t_end = None
+    if scene is not None:
+        from .record import characteristic_time
+
+        tc, t_end = characteristic_time(scene), float(scene.config["run"]["t_end"])
+    last = {"wall": wallclock.monotonic(), "steps": None, "t": 0.0}
 
     def report(steps: int, t: float) -> None:
         now = wallclock.monotonic()
-        if now - last[0] >= every_seconds:
-            last[0] = now
-            log.info("%sstep %d, t = %.4f s", prefix, steps, t)
+        if last["steps"] is None:  # the first call sets the pace's origin
+            last.update(steps=steps, t=t)
+        if now - last["wall"] < every:
+            return
+        rate = (steps - last["steps"]) / (now - last["wall"])
+        pace = (t - last["t"]) / (now - last["wall"])
+        text = f"{prefix}step {steps}, t = {t:.4f} s"
+        if tc:
+            text += f" (t/tc = {t / tc:.2f}, {100 * t / t_end:.0f} % of t_end)"
+        text += f", {rate:.0f} steps/s"
+        if t_end and pace > 0 and t < t_end:
+            text += f", at most {(t_end - t) / pace:.0f} s left"
+        log.info(text)
+        last.update(wall=now, steps=steps, t=t)
 
     return report
 

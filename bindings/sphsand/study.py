@@ -209,7 +209,7 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     scene = resolve(grid_scene(study, a, e0, variant))
     label = f"a = {a:g}, e0 = {e0:g}" + (f", {variant}" if variant else "")
     outcome = runner.run(scene, threads=threads or study["threads"], checkpoint=checkpoint,
-                         progress=runner.log_progress(60.0, label))
+                         progress=runner.log_progress(60.0, label, scene))
     ds = record.build(outcome)
     ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
     if variant is not None:
