@@ -120,12 +120,17 @@ def log_progress(every_seconds: float = 60.0, label: str = "", scene=None):
 
     def report(steps: int, t: float) -> None:
         now = wallclock.monotonic()
-        if last["steps"] is None:  # the first call sets the pace's origin
-            last.update(steps=steps, t=t)
+        if last["steps"] is None or (last["t"] < 0 <= t):  # the pace's origin: the first call, the release
+            last.update(wall=now, steps=steps, t=t)
+            return
         if now - last["wall"] < every:
             return
         rate = (steps - last["steps"]) / (now - last["wall"])
         pace = (t - last["t"]) / (now - last["wall"])
+        if t < 0:  # the geostatic stage runs before the release, at negative times
+            log.info(f"{prefix}step {steps}, geostatic stage (t = {t:.4f} s), {rate:.0f} steps/s")
+            last.update(wall=now, steps=steps, t=t)
+            return
         text = f"{prefix}step {steps}, t = {t:.4f} s"
         if tc:
             text += f" (t/tc = {t / tc:.2f}, {100 * t / t_end:.0f} % of t_end)"
