@@ -136,11 +136,11 @@ def test_dense_dilates_and_loose_contracts_towards_the_critical_state(sand_colum
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
     "the paper's ordering (Yin et al. 2018: above a = 1.15 the denser column runs out less) "
-    "does not hold at 5 mm on the fixed base: the runouts are 4.379 / 4.660 / 4.006 for "
-    "e0 = 0.75 / 0.95 / 1.05 (heights 1.490 / 1.432 / 1.411: the denser stands higher), the "
-    "loosest the shortest (on the Coulomb floor of sphsand 0.1.0 the densest was the longest, "
-    "5.68-5.84 against 5.27-5.46). docs/validation.md. strict: a change that restores the order "
-    "at 5 mm must be looked at, not absorbed"))
+    "does not hold at 5 mm on the fixed base: the runouts are 4.722 / 4.435 / 4.350 for "
+    "e0 = 0.75 / 0.95 / 1.05 (heights 1.488 / 1.420 / 1.404: the denser stands higher), the "
+    "densest the longest (on the Coulomb floor of sphsand 0.1.0 too, 5.68-5.84 against "
+    "5.27-5.46). docs/validation.md. strict: a change that restores the order at 5 mm must be "
+    "looked at, not absorbed"))
 def test_looser_runs_farther_at_5_mm():
     """The paper's claim at 5 mm (20 x 60 particles, 2-4 min a run): the looser column runs
     out farther, the denser stands higher."""
