@@ -82,3 +82,37 @@ def test_every_scene_key_has_a_description():
 
     walk(scene_schema(), [])
     assert not missing, missing
+
+
+STUDY = {"name": "s", "scene": {"scene": "column", "spacing": 0.0125, "material": {"model": "simsand", "set": "toyoura"}},
+         "grid": {"aspect_ratio": [0.5], "e0": [0.95]}}
+
+
+@pytest.mark.parametrize("label, changes, words", [
+    ("a grid axis by its dotted path", {"grid": {**STUDY["grid"], "column.aspect_ratio": [1.0]}},
+     ["column.aspect_ratio", "grid's own axes"]),
+    ("a misspelt dotted key", {"grid": {**STUDY["grid"], "column.gate.sped": [1.0]}}, ["'sped'", "mode, speed"]),
+    ("dotted axes and variants", {"grid": {**STUDY["grid"], "column.gate.speed": [1.0]},
+                                  "variants": [{"name": "v", "spacing": 0.01}]}, ["column.gate.speed", "variants"]),
+    ("a variant setting e0", {"variants": [{"name": "v", "set": {"material.parameters.initial_void_ratio": 0.8}}]},
+     ["initial_void_ratio", "grid's own axes"]),
+])
+def test_bad_dotted_study_keys(label, changes, words):
+    from sphsand.study import load_study
+
+    with pytest.raises(ConfigError) as err:
+        load_study({**copy.deepcopy(STUDY), **changes})
+    for w in words:
+        assert w in str(err.value), (label, str(err.value))
+
+
+def test_dotted_keys_make_one_variant_per_combination():
+    from sphsand.study import grid_points, grid_scene, load_study
+
+    study = load_study({**STUDY, "grid": {**STUDY["grid"], "column.base.condition": ["coulomb"],
+                                          "column.base.friction": [0.2, 0.4]}})
+    names = [v["name"] for v in study["variants"]]
+    assert names == ["column.base.condition-coulomb_column.base.friction-0.2",
+                     "column.base.condition-coulomb_column.base.friction-0.4"]
+    assert len(grid_points(study)) == 2
+    assert grid_scene(study, 0.5, 0.95, names[1])["column"]["base"] == {"condition": "coulomb", "friction": 0.4}

@@ -219,3 +219,24 @@ def test_status_works_from_any_directory(tmp_path):
                         "--results", str(tmp_path / "none")], cwd=tmp_path, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.count("pending") == 24 and "0 of 24 done" in r.stdout
+
+
+def test_a_study_over_a_dotted_scene_key(tmp_path):
+    """Any scene key can be a grid axis by its dotted path: the gate's lifting speed here; each
+    value is a variant of collapse.nc, and each run's recorded scene carries its value."""
+    name = "pytest_dotted"
+    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    scene = {**TINY["scene"], "run": {"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.2}},
+             "column": {"gate": {"mode": "lift"}}}
+    path = study_file(tmp_path, name, scene=scene,
+                      grid={"aspect_ratio": [0.5], "e0": [0.95], "column.gate.speed": [0.5, 2.0]})
+    try:
+        snakemake("--cores", "2", f"results/{name}/collapse.nc", "--configfile", str(path))
+        with xr.open_dataset(ROOT / "results" / name / "collapse.nc") as ds:
+            assert list(ds.variant.values) == ["column.gate.speed-0.5", "column.gate.speed-2"]
+            assert ds.runout_final.dims == ("variant", "aspect_ratio", "e0")
+        for value, label in ((0.5, "0.5"), (2.0, "2")):
+            with xr.open_dataset(ROOT / "results" / name / "runs" / f"a0.5_e0.95_column.gate.speed-{label}.nc") as run:
+                assert json.loads(run.attrs["scene"])["column"]["gate"] == {"mode": "lift", "speed": value}
+    finally:
+        shutil.rmtree(ROOT / "results" / name, ignore_errors=True)

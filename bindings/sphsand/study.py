@@ -57,6 +57,40 @@ def grid_points(study: dict) -> dict:
     return points
 
 
+# the grid's own axes: a dotted key may not set them
+GRID_AXES = ("column.aspect_ratio", "channel.height", "material.parameters.initial_void_ratio")
+
+
+def set_dotted(scene: dict, path: str, value) -> None:
+    """scene[a][b][c] = value for path 'a.b.c', creating the blocks on the way."""
+    *blocks, last = path.split(".")
+    node = scene
+    for i, key in enumerate(blocks):
+        node = node.setdefault(key, {})
+        if not isinstance(node, dict):
+            raise ConfigError(f"study: {path}: {'.'.join(blocks[:i + 1])} is not a block of keys")
+    node[last] = copy.deepcopy(value)
+
+
+def dotted_axes(study: dict) -> dict:
+    """{dotted path: values} of the grid's axes beyond aspect_ratio and e0."""
+    return {k: v for k, v in study["grid"].items() if "." in k}
+
+
+def _dotted_variants(study: dict) -> list:
+    """Every combination of the dotted axes' values as a variant with `set`."""
+    import itertools
+
+    axes = dotted_axes(study)
+    out = []
+    for values in itertools.product(*axes.values()):
+        pairs = dict(zip(axes, values))
+        name = "_".join(f"{k}-{v:g}" if isinstance(v, (int, float)) and not isinstance(v, bool) else f"{k}-{v}"
+                        for k, v in pairs.items())
+        out.append({"name": name, "set": pairs})
+    return out
+
+
 def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> dict:
     scene = copy.deepcopy(study["scene"])
     scene.setdefault("name", f"{study['name']}_{point_label(a, e0, variant)}")
@@ -70,6 +104,8 @@ def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> 
         for block in ("column", "channel"):  # the template's block, key by key (base, gate, walls)
             if block in v:
                 scene[block] = {**scene.get(block, {}), **copy.deepcopy(v[block])}
+        for path, value in v.get("set", {}).items():
+            set_dotted(scene, path, value)
     if scene["scene"] == "column":
         scene.setdefault("column", {})["aspect_ratio"] = float(a)
     elif scene["scene"] == "channel":  # the grid's a = height / length of the block
@@ -181,6 +217,17 @@ def load_study(source, schema: str | Path | None = None) -> dict:
             raise ConfigError("study: resolution.ladder and variants together; allowed: one of the two (a ladder "
                               "runs every grid point at every spacing)")
         study["variants"] = generated
+    if dotted_axes(study):  # the dotted axes' combinations become the study's variants
+        if "variants" in study or "resolution" in study:
+            raise ConfigError(f"study: grid keys {', '.join(dotted_axes(study))} together with "
+                              f"{'variants' if 'variants' in study else 'resolution.ladder'}; allowed: one of the two "
+                              "(each makes the study's variant axis)")
+        study["variants"] = _dotted_variants(study)
+    for v in study.get("variants", []):
+        for path in v.get("set", {}):
+            if path in GRID_AXES or path.split(".")[0] == "scene":
+                raise ConfigError(f"study: {path} set by variant {v['name']!r} or the grid; allowed: any scene key "
+                                  f"but the template and the grid's own axes ({', '.join(GRID_AXES)})")
     names = [v["name"] for v in study.get("variants", [])]
     if len(set(names)) != len(names):
         raise ConfigError(f"study: variants have repeated names {names}; allowed: unique names")

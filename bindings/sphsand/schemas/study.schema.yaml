@@ -17,6 +17,13 @@ properties:
     type: object
     additionalProperties: false
     required: [aspect_ratio, e0]
+    description: "the grid: aspect_ratio x e0, and optionally any other scene key by its dotted path (e.g. `column.gate.speed: [0.5, 1, 2]`, `material.parameters.friction_angle_cs: [30, 31]`); every combination of the dotted keys' values becomes a variant named `<path>-<value>` (joined by `_`), so collapse.nc gets a variant dimension"
+    patternProperties:
+      "^[a-z_0-9]+([.][a-z_0-9]+)+$":
+        type: array
+        minItems: 1
+        uniqueItems: true
+        description: "the values of one scene key, given by its dotted path"
     properties:
       aspect_ratio:
         type: array
@@ -31,7 +38,7 @@ properties:
   variants:
     type: array
     minItems: 1
-    description: "optional third grid axis: named overrides of the scene template (spacing, dimension, numerics), for convergence and speed-accuracy studies; every grid point runs once per variant"
+    description: "optional third grid axis: named overrides of the scene template (spacing, dimension, numerics, a template block, any key by dotted path), for convergence and speed-accuracy studies; every grid point runs once per variant"
     items:
       type: object
       additionalProperties: false
@@ -45,6 +52,7 @@ properties:
         column: {type: object, description: "merged into the column template's keys (scene schema), e.g. base, gate, wall_friction"}
         channel: {type: object, description: "merged into the channel template's keys (scene schema)"}
         aspect_ratio: {type: array, minItems: 1, items: {type: number}, description: "run this variant only at these aspect ratios of the grid"}
+        set: {type: object, description: "scene keys by dotted path and their values in this variant, e.g. `column.gate.speed: 2.0` or `material.parameters.dilatancy_constant: 3.0` (applied last; not the grid's axes column.aspect_ratio, channel.height or material.parameters.initial_void_ratio)"}
   reference_variant: {type: string, description: "the variant the others are compared with (the finest); default: the one with the smallest spacing"}
   threads: {type: integer, minimum: 1, maximum: 256, default: 1, description: "OpenMP threads per run"}
   mem_mb: {type: integer, minimum: 100, default: 2000}
