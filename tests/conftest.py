@@ -17,7 +17,7 @@ TIERS = {
     "unit": ("test_kernels", "test_neighbours", "test_operators", "test_config_errors", "test_bad_input",
              "test_simsand", "test_richardson"),
     "physics": ("test_base", "test_coulomb_wall", "test_conservation", "test_elastic_physics", "test_extremes",
-                "test_faults", "test_neighbour_skin", "test_scenes", "test_threads", "test_api"),
+                "test_faults", "test_neighbour_skin", "test_scenes", "test_custom_scenes", "test_threads", "test_api"),
     "workflow": ("test_workflow", "test_figures"),
 }
 TIER_OF = {module: tier for tier, modules in TIERS.items() for module in modules}

@@ -58,7 +58,8 @@ class BaseProbe:
 
 
 class CollapseProbe(BaseProbe):
-    """Adds the normalised runout (d - di)/di and height h/di of a column or channel."""
+    """Adds the normalised runout (d - di)/di and height h/di of a column or channel (or of a
+    custom scene with a `probe`: d along its flow axis from its origin, di its reference length)."""
 
     def __init__(self, scene):
         super().__init__(scene)
@@ -66,12 +67,13 @@ class CollapseProbe(BaseProbe):
         self.origin_x = geo["back_x"]
         self.base_z = geo["base_z"]
         self.di = geo["di"]
+        self.axis, self.sign = geo.get("axis", 0), geo.get("sign", 1.0)  # the flow axis (a custom scene's probe)
         self.dx = scene.config["spacing"]
 
     def __call__(self, sim: Simulation) -> dict:
         out = super().__call__(sim)
         x = sim.position
-        d = connected_extent(x[:, 0], self.origin_x, self.dx)
+        d = connected_extent(self.sign * x[:, self.axis], self.origin_x, self.dx)
         h = connected_extent(x[:, -1], self.base_z, self.dx)
         out["front"] = d
         out["top"] = h

@@ -205,6 +205,10 @@ def resolve(source) -> ResolvedScene:
     positions = np.ascontiguousarray(np.concatenate(blocks))
     vel = np.ascontiguousarray(np.concatenate(velocities))
     walls = _walls(config, dim)
+    if config.get("scene", "custom") == "custom":
+        from . import scenes
+
+        extras = scenes.custom_extras(config, positions, material["density"], gravity)
 
     if "domain" in config:
         lower = _vector(config["domain"]["lower"], dim, "domain.lower")

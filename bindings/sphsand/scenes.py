@@ -50,7 +50,8 @@ def _friction_default(config: dict) -> float:
     return math.tan(math.radians(phi) / 2) if phi > 0 else 0.0
 
 
-def _k0(config: dict) -> float:
+def k0_default(config: dict) -> float:
+    """Jaky's K0 = 1 - sin(phi_c) of a frictional model, nu / (1 - nu) of a linear elastic one."""
     from .resolve import resolve_material
 
     mat = resolve_material(config)
@@ -81,8 +82,9 @@ def _base(block: dict, kind: str, mu_default: float) -> dict:
     return base
 
 
-def _geostatic_stress(positions: np.ndarray, hi: float, rho: float, g: float, k0: float) -> np.ndarray:
-    depth = hi - positions[:, -1]
+def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float, k0: float) -> np.ndarray:
+    """The K0 state under a free surface at height `surface` (tension positive, six components)."""
+    depth = surface - positions[:, -1]
     sv = -rho * g * depth
     stress = np.zeros((len(positions), 6))
     stress[:, :3] = (k0 * sv)[:, None]
@@ -109,10 +111,10 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
     raw = raw if raw is not None else config
     config = copy.deepcopy(config)
     kind = config["scene"]
-    for key in ("bodies", "walls", "domain"):
+    for key in ("bodies", "walls", "domain", "geostatic_stress", "probe"):
         if key in raw:
             raise ConfigError(f"scene: {key} cannot be given with scene = {kind!r} (the template builds it); "
-                              "allowed: use scene = 'custom' to give bodies, walls and domain")
+                              "allowed: use scene = 'custom' to give bodies, walls, domain, geostatic_stress and probe")
     if "spacing" not in config:
         raise ConfigError(f"scene: spacing is missing; scene = {kind!r} needs the particle spacing (m)")
     dim = int(config["dimension"])
@@ -206,7 +208,67 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
     mat = resolve_material(config)
     box = body["box"]
     positions = _lattice(box["lower"], box["upper"], dx, "the column", config["numerics"]["max_particles"])
-    stresses = _geostatic_stress(positions, height, mat["density"], g, _k0(config))
+    stresses = geostatic_stress(positions, height, mat["density"], g, k0_default(config))
     extras = {"geometry": {"back_x": 0.0, "base_z": 0.0, "di": di, "hi": hi, "kind": kind},
               "stresses": stresses}
     return config, extras
+
+
+AXES = {"x": (0, 1.0), "-x": (0, -1.0), "y": (1, 1.0), "-y": (1, -1.0)}
+
+
+def custom_extras(config: dict, positions: np.ndarray, density: float, gravity: list) -> dict:
+    """What a custom scene asks of the template machinery: the geostatic initial stress
+    (`geostatic_stress`) and the runout/height probe (`probe`)."""
+    for block in ("column", "channel"):
+        if block in config:
+            raise ConfigError(f"scene: {block} block given with scene = 'custom' (it would be ignored); allowed: "
+                              f"scene = {block!r} to use the template, or bodies, walls, geostatic_stress and probe")
+    extras: dict = {}
+    dx, dim = float(config["spacing"]), positions.shape[1]
+    top = float(positions[:, -1].max()) + 0.5 * dx
+    if "geostatic_stress" in config:
+        spec = config["geostatic_stress"]
+        g = float(np.linalg.norm(gravity))
+        if g == 0 or any(abs(c) > 1e-12 * g for c in gravity[:-1]):
+            raise ConfigError(f"scene: geostatic_stress with gravity = {gravity}; allowed: gravity along the last "
+                              "(vertical) axis, non-zero")
+        k0 = float(spec["k0"]) if "k0" in spec else k0_default(config)
+        surface = float(spec.get("surface", top))
+        if surface < top - 0.5 * dx - 1e-12:
+            raise ConfigError(f"scene: geostatic_stress.surface = {surface} lies below the top of the bodies "
+                              f"({top:g} m); allowed: surface >= {top:g}")
+        extras["stresses"] = geostatic_stress(positions, surface, density, g, k0)
+    if "probe" in config:
+        spec = config["probe"]
+        axis, sign = AXES[spec["flow_axis"]]
+        if axis == 1 and dim == 2:
+            raise ConfigError(f"scene: probe.flow_axis = {spec['flow_axis']!r} in 2D; allowed: 'x' or '-x'")
+        rear = float((sign * positions[:, axis]).min()) - 0.5 * dx
+        bottom = float(positions[:, -1].min()) - 0.5 * dx
+        origin = spec.get("origin")
+        if origin is not None and len(origin) != dim:
+            raise ConfigError(f"scene: probe.origin = {origin} must have {dim} components (dimension = {dim})")
+        along = sign * float(origin[axis]) if origin is not None else rear
+        base = float(origin[-1]) if origin is not None else bottom
+        extras["geometry"] = {"back_x": along, "base_z": base, "di": float(spec["reference_length"]),
+                              "hi": top - base, "kind": "custom", "axis": axis, "sign": sign}
+    return extras
+
+
+def as_custom(raw: dict) -> dict:
+    """A column or channel scene (as written) as the custom scene it expands into (bodies, walls,
+    domain, geostatic_stress and probe given explicitly): the same run, a starting point for one's own."""
+    from .config import load
+    from .resolve import resolve_material
+
+    expanded, extras = expand(load(raw), raw)
+    geo = extras["geometry"]
+    custom = {k: v for k, v in expanded.items() if k not in ("column", "channel", "scene")}
+    custom["scene"] = "custom"
+    custom["geostatic_stress"] = {"surface": geo["base_z"] + geo["hi"], "k0": k0_default(expanded)}
+    custom["probe"] = {"origin": [geo["back_x"]] + [0.0] * (int(expanded["dimension"]) - 2) + [geo["base_z"]],
+                       "flow_axis": "x", "reference_length": geo["di"]}
+    mat = resolve_material(expanded)
+    custom["material"] = {"model": mat["name"], "density": mat["density"], "parameters": mat["parameters"]}
+    return custom

@@ -43,6 +43,8 @@ properties:
     default: []
   column: {$ref: "#/$defs/column"}
   channel: {$ref: "#/$defs/channel"}
+  geostatic_stress: {$ref: "#/$defs/geostatic_stress"}
+  probe: {$ref: "#/$defs/probe"}
   numerics: {$ref: "#/$defs/numerics"}
   run: {$ref: "#/$defs/run"}
   output: {$ref: "#/$defs/output"}
@@ -171,6 +173,24 @@ $defs:
       removal_time: {type: [number, "null"], minimum: 0, default: null, description: "time the wall is removed (s, after release)"}
       layers: {type: integer, minimum: 1, maximum: 8, default: 3, description: "dummy particle layers"}
       role: {enum: [fixed, gate], default: fixed, description: "a label of what the wall is for, carried into the record; it changes nothing: a wall's behaviour comes from velocity, motion_start, motion_end and removal_time (times count from the release, so every wall stands during the geostatic stage)"}
+
+  geostatic_stress:
+    type: object
+    additionalProperties: false
+    description: "custom scenes: start from the geostatic state, vertical stress -rho g (surface - z) and K0 times it in every horizontal direction (a column or channel template sets its own); pair it with run.geostatic to let it settle"
+    properties:
+      surface: {type: number, description: "height z of the free surface the depth is measured from (m); default: the top of the bodies (the highest particle + spacing/2)"}
+      k0: {type: number, minimum: 0, maximum: 5, description: "lateral earth pressure coefficient K0 (-); default Jaky's 1 - sin(phi_c) for a frictional model, nu / (1 - nu) for a linear elastic one"}
+
+  probe:
+    type: object
+    additionalProperties: false
+    required: [reference_length]
+    description: "custom scenes: record the flow front d and the deposit height h as for a column, with runout (d - L)/L and height h/L (docs/outputs.md); a template sets its own"
+    properties:
+      origin: {$ref: "#/$defs/point", description: "where the front is measured from along the flow axis and the height from, upwards (m); default: the bodies' rear end along the flow axis and their bottom"}
+      flow_axis: {enum: [x, -x, y, -y], default: x, description: "the direction the material runs out in (y: 3D only)"}
+      reference_length: {type: number, exclusiveMinimum: 0, description: "L, the initial length of the material along the flow axis (m); the runout is (d - L)/L and the height h/L"}
 
   column:
     type: object
