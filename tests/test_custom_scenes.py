@@ -83,3 +83,23 @@ def test_custom_scene_refusals(change, words):
 def test_template_refuses_custom_only_blocks():
     with pytest.raises(ConfigError, match="probe cannot be given with scene = 'column'"):
         resolve({**COLUMN, "probe": {"reference_length": 0.1}})
+
+
+def test_a_material_set_of_ones_own_from_yaml(tmp_path, monkeypatch):
+    """A named sand is data: a set file with the same keys as the built-in ones gives the same
+    scene as the built-in set it copies; a bad set file is refused with its key."""
+    from importlib import resources
+
+    text = resources.files("sphsand").joinpath("material_sets/toyoura.yaml").read_text()
+    (tmp_path / "my_sand.yaml").write_text(text)
+    (tmp_path / "bad_sand.yaml").write_text(text.replace("csl_xi: 0.365", "csl_ksi: 0.365"))
+    monkeypatch.chdir(tmp_path)
+    mine = resolve({**COLUMN, "material": {**COLUMN["material"], "set": "my_sand.yaml"}})
+    builtin = resolve(COLUMN)
+    assert mine.engine["model"] == builtin.engine["model"]
+    with pytest.raises(ConfigError, match="material set 'bad_sand.yaml': unknown key.*'csl_ksi'"):
+        resolve({**COLUMN, "material": {**COLUMN["material"], "set": "bad_sand.yaml"}})
+    with pytest.raises(ConfigError, match="not a known set; allowed: bui2008_aluminium, toyoura"):
+        resolve({**COLUMN, "material": {**COLUMN["material"], "set": "toyora"}})
+    with pytest.raises(ConfigError, match="does not exist"):
+        resolve({**COLUMN, "material": {**COLUMN["material"], "set": "missing.yaml"}})

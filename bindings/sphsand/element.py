@@ -25,9 +25,9 @@ def model(material="toyoura", e0: float | None = None, parameters: dict | None =
     """An engine model from a set name or a material block (validated like a scene's)."""
     block = {"set": material} if isinstance(material, str) else dict(material)
     if isinstance(material, str):
-        from .materials import SETS
+        from .materials import named_set
 
-        block["model"] = SETS[material]["model"]
+        block["model"] = named_set(material)["model"]
     params = dict(block.get("parameters", {}))
     params.update(parameters or {})
     if e0 is not None:

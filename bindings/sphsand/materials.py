@@ -1,15 +1,23 @@
-"""Named parameter sets of the constitutive models, and their defaults.
+"""Named parameter sets of the constitutive models, and the models' defaults.
 
-toyoura: SIMSAND parameters of Toyoura sand, Yin, Jin, Kotronis & Wu (2018), Table 2
-(p_at = 101.3 kPa as in the note of their Table 1). The numerical safeguards (min_pressure,
-tension_cutoff, void-ratio bounds, tolerances) are ours, documented in docs/method.md, "SIMSAND at low pressure".
+A named set is data: a YAML file with the model, its physical parameters, optionally the
+density, a description and its source. The built-in sets are the files of `material_sets/`
+(toyoura: SIMSAND Toyoura sand of Yin et al. 2018, Table 2; bui2008_aluminium: the aluminium
+bars of Bui et al. 2008); a scene names one by its name or gives the path of a file of its own
+(`material.set: my_sand.yaml`). Every set is checked against the scene schema when it is read.
 
-bui2008_aluminium: the aluminium-bar material of Bui, Fukagawa, Sako & Ohno (2008) as quoted by
-Yin et al. (2018) and the issue: phi = 19.8 deg, c = 0, psi = 0, E = 5.84 MPa, nu = 0.3,
-rho = 2650 kg/m^3.
+SIMSAND's numerical safeguards (min_pressure, tension_cutoff, the void-ratio bounds, the
+tolerances; p_at = 101.3 kPa as in the note of Yin et al.'s Table 1) are defaults of the model,
+not of a sand: docs/method.md, "SIMSAND at low pressure".
 """
 
 from __future__ import annotations
+
+import functools
+from importlib import resources
+from pathlib import Path
+
+from .config import ConfigError, read_yaml, validate
 
 SIMSAND_NUMERICS = {
     "min_pressure": 100.0,
@@ -22,42 +30,13 @@ SIMSAND_NUMERICS = {
     "atmospheric_pressure": 101.3e3,
 }
 
-SETS = {
-    "toyoura": {
-        "model": "simsand",
-        "parameters": {
-            "bulk_modulus_ref": 130.0,
-            "poisson_ratio": 0.2,
-            "elastic_exponent": 0.5,
-            "friction_angle_cs": 31.5,
-            "void_ratio_ref": 0.977,
-            "csl_lambda": 0.0596,
-            "csl_xi": 0.365,
-            "dilatancy_constant": 0.7,
-            "hardening_constant": 0.0044,
-            "interlocking_peak": 2.4,
-            "interlocking_pt": 2.9,
-            **SIMSAND_NUMERICS,
-        },
-    },
-    "bui2008_aluminium": {
-        "model": "drucker_prager",
-        "density": 2650.0,
-        "parameters": {
-            "youngs_modulus": 5.84e6,
-            "poisson_ratio": 0.3,
-            "friction_angle": 19.8,
-            "dilatancy_angle": 0.0,
-            "cohesion": 0.0,
-        },
-    },
-}
-
-#: parameters each model needs in the end (after set and defaults)
+#: parameters each model needs in the end (after the set and the defaults)
 REQUIRED = {
     "linear_elastic": ["youngs_modulus", "poisson_ratio"],
     "drucker_prager": ["youngs_modulus", "poisson_ratio", "friction_angle", "dilatancy_angle", "cohesion"],
-    "simsand": list(SETS["toyoura"]["parameters"]) + ["initial_void_ratio"],
+    "simsand": ["bulk_modulus_ref", "poisson_ratio", "elastic_exponent", "friction_angle_cs", "void_ratio_ref",
+                "csl_lambda", "csl_xi", "dilatancy_constant", "hardening_constant", "interlocking_peak",
+                "interlocking_pt", *SIMSAND_NUMERICS, "initial_void_ratio"],
 }
 
 #: defaults applied when a parameter is neither given nor in the chosen set
@@ -66,6 +45,46 @@ DEFAULTS = {
     "drucker_prager": {"dilatancy_angle": 0.0, "cohesion": 0.0},
     "simsand": dict(SIMSAND_NUMERICS),
 }
+
+SET_KEYS = {"model", "parameters", "density", "description", "source"}
+
+
+def builtin_names() -> list[str]:
+    folder = resources.files("sphsand").joinpath("material_sets")
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def _check(data: dict, where: str) -> dict:
+    extra = sorted(set(data) - SET_KEYS)
+    if extra:
+        raise ConfigError(f"material set {where}: unknown key(s) {', '.join(map(repr, extra))}; allowed: "
+                          + ", ".join(sorted(SET_KEYS)))
+    if "model" not in data:
+        raise ConfigError(f"material set {where}: model is missing; allowed: linear_elastic, drucker_prager, simsand")
+    material = {k: data[k] for k in ("model", "parameters", "density") if k in data}
+    try:
+        validate({"material": material})
+    except ConfigError as exc:
+        raise ConfigError(f"material set {where}: {str(exc).removeprefix('scene: ')}") from None
+    return {"model": data["model"], "parameters": dict(data.get("parameters", {})), "density": data.get("density"),
+            "description": data.get("description", ""), "source": data.get("source", "")}
+
+
+@functools.cache
+def _builtin(name: str) -> dict:
+    text = resources.files("sphsand").joinpath(f"material_sets/{name}.yaml")
+    return _check(read_yaml(Path(str(text)), what="material set"), repr(name))
+
+
+def named_set(name: str) -> dict:
+    """The set `name`: a built-in one, or a YAML file when the name ends in .yaml or .yml
+    (relative paths from the working directory). Returns {model, parameters, density, ...}."""
+    if name.endswith((".yaml", ".yml")):
+        return _check(read_yaml(name, what="material set"), f"'{name}'")
+    if name not in builtin_names():
+        raise ConfigError(f"scene: material.set = {name!r} is not a known set; allowed: "
+                          + ", ".join(builtin_names()) + ", or the path of a set file ending in .yaml")
+    return dict(_builtin(name), parameters=dict(_builtin(name)["parameters"]))
 
 
 def critical_friction_angle(model: dict) -> float:

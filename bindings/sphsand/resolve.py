@@ -35,12 +35,12 @@ def resolve_material(config: dict) -> dict:
     params: dict = {}
     density = mat.get("density")
     if "set" in mat:
-        named = materials.SETS[mat["set"]]
+        named = materials.named_set(mat["set"])
         if named["model"] != name:
             raise ConfigError(
                 f"scene: material.set = {mat['set']!r} is a {named['model']} set and contradicts "
-                f"material.model = {name!r}; allowed sets for {name}: "
-                + ", ".join(k for k, v in materials.SETS.items() if v["model"] == name)
+                f"material.model = {name!r}; allowed built-in sets for {name}: "
+                + ", ".join(k for k in materials.builtin_names() if materials.named_set(k)["model"] == name)
             )
         params.update(named["parameters"])
         density = density if density is not None else named.get("density")

@@ -66,8 +66,9 @@ $defs:
         enum: [linear_elastic, drucker_prager, simsand]
         description: "constitutive model"
       set:
-        enum: [toyoura, bui2008_aluminium]
-        description: "named parameter set; `parameters` override its entries"
+        type: string
+        minLength: 1
+        description: "named parameter set: a built-in one (toyoura: SIMSAND Toyoura sand of Yin et al. 2018; bui2008_aluminium: the Drucker-Prager aluminium bars of Bui et al. 2008), or the path of a YAML set file of one's own ending in .yaml (keys model, parameters, density, description, source; relative to the working directory); `parameters` override its entries"
       density:
         type: number
         minimum: 100
