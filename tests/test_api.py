@@ -110,3 +110,70 @@ def test_cli_run_and_invalid_scene(tmp_path):
     r = subprocess.run([sys.executable, "-m", "sphsand", "run", str(bad), "--out", str(out_bad)],
                        capture_output=True, text=True)
     assert r.returncode == 2 and "spacing" in r.stderr and not out_bad.exists()
+
+
+def test_progress_bar_follows_the_run_with_runout_and_height():
+    """progress=True (or progress.Bar) draws a tqdm bar over t/tc with the latest runout and height."""
+    import io as stdio
+
+    from sphsand import progress, resolve
+
+    scene = resolve({"scene": "column", "spacing": 0.025, "column": {"aspect_ratio": 1.0},
+                     "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}},
+                     "run": {"t_end": 0.05, "output_interval": 0.01, "geostatic": {"max_time": 0.2}}})
+    out = stdio.StringIO()
+    with progress.Bar(scene, file=out, mininterval=0) as bar:
+        ds = run(scene, progress=bar)
+    assert bar.bar.n == pytest.approx(float(ds.t[-1]), abs=1e-6)
+    text = out.getvalue()
+    assert "collapse" in text and "runout=" in text and "height=" in text and "tc" in text
+    assert bar.postfix["runout"] == f"{float(ds.runout_final):.3f}"
+
+
+def test_cli_template_prints_every_default_and_its_custom_form(tmp_path):
+    from sphsand import resolve
+
+    cmd = [sys.executable, "-m", "sphsand", "template", "column", "--aspect-ratio", "2", "--spacing", "0.0125"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    def printed_yaml(stdout):  # from the header on (an editable dev install reports its rebuild first)
+        return yaml.safe_load(stdout[stdout.index("# sphsand "):])
+
+    printed = printed_yaml(r.stdout)
+    assert printed["run"]["t_end"] == pytest.approx(8 * (0.2 / 9.81) ** 0.5)
+    assert printed["column"]["wall_friction"] == pytest.approx(np.tan(np.radians(31.5 / 2)))
+    assert "K0 = 0.4775" in r.stdout and "base no_slip" in r.stdout
+    r = subprocess.run(cmd + ["--custom"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    custom, template = resolve(printed_yaml(r.stdout)), resolve(printed)
+    for key in ("positions", "stresses"):
+        np.testing.assert_array_equal(custom.engine[key], template.engine[key])
+    assert custom.engine["walls"] == template.engine["walls"] and custom.engine["model"] == template.engine["model"]
+
+
+def test_cli_plot_draws_a_record(tmp_path):
+    from sphsand import resolve
+
+    scene = resolve({"scene": "column", "spacing": 0.025, "column": {"aspect_ratio": 1.0},
+                     "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}},
+                     "run": {"t_end": 0.03, "output_interval": 0.01, "geostatic": {"max_time": 0.2}}})
+    run(scene, out=tmp_path / "run.nc")
+    r = subprocess.run([sys.executable, "-m", "sphsand", "plot", str(tmp_path / "run.nc")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "run.png").stat().st_size > 10_000 and r.stdout.strip().endswith("run.png")
+    r = subprocess.run([sys.executable, "-m", "sphsand", "plot", str(tmp_path / "none.nc")], capture_output=True, text=True)
+    assert r.returncode == 2 and "does not exist" in r.stderr
+
+
+def test_the_engine_stub_is_current():
+    """bindings/sphsand/_core.pyi is what bindings/make_stub.py writes from the built module."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    sys.path.insert(0, str(root / "bindings"))
+    try:
+        import make_stub
+    finally:
+        sys.path.pop(0)
+    assert make_stub.STUB.read_text() == make_stub.render(), "stale: run python bindings/make_stub.py"
+    assert (root / "bindings" / "sphsand" / "py.typed").is_file()

@@ -80,6 +80,7 @@ def test_a_job_logs_its_progress(tiny_result):
     lines = [line for line in log.splitlines() if "steps/s" in line]
     assert len(lines) >= 2, log[-2000:]
     assert "a = 1, e0 = 1.05: step" in lines[-1] and "t/tc = " in lines[-1] and "% of t_end" in lines[-1]
+    assert ", runout " in lines[-1] and ", height " in lines[-1]
 
 
 def test_notebook_executes(tiny_result, tmp_path):

@@ -1,8 +1,10 @@
-"""The sphsand command line: run a scene, check a scene, see where a study stands.
+"""The sphsand command line: run a scene, check it, print a template, plot a record, see where a study stands.
 
-    python -m sphsand run SCENE.yaml --out run.nc
-    python -m sphsand check SCENE.yaml
-    python -m sphsand status STUDY.yaml
+    sphsand run SCENE.yaml --out run.nc
+    sphsand check SCENE.yaml
+    sphsand template column [--aspect-ratio 2] [--spacing 0.005] [--e0 0.85] [--custom]
+    sphsand plot run.nc [--out run.png]
+    sphsand status STUDY.yaml
 """
 
 from __future__ import annotations
@@ -39,6 +41,70 @@ def _status(study_path: str, results: str | None) -> int:
     started = [r for r in rows if r["state"] == "checkpointed"]
     print(f"{len(done)} of {len(rows)} done ({sum(r['wall_time'] for r in done):.0f} s of run wall time), "
           f"{len(started)} checkpointed ({sum(r['wall_time'] for r in started):.0f} s so far)")
+    return 0
+
+
+def _template(args) -> int:
+    """Prints a template scene with every default it sets (or, --custom, the custom scene it
+    expands into: bodies, walls, domain, initial stress and probe)."""
+    import yaml
+
+    from . import ConfigError, resolve
+    from .scenes import as_custom, k0_default
+
+    block = {"aspect_ratio": args.aspect_ratio} if args.kind == "column" else {"height": args.aspect_ratio * 0.2}
+    raw = {"scene": args.kind, "spacing": args.spacing, args.kind: block,
+           "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": args.e0}}}
+    try:
+        scene = resolve(raw)
+        text = yaml.safe_dump(as_custom(raw) if args.custom else scene.config, sort_keys=False,
+                              default_flow_style=None, width=110)
+    except ConfigError as exc:
+        print(f"sphsand: invalid option: {exc}", file=sys.stderr)
+        return 2
+    from .record import characteristic_time
+    from .scenes import OUTPUT_INTERVAL_TC, REST_HOLD_TC, T_END_TC
+
+    print(f"# sphsand {args.kind} template, every default filled in (tc = sqrt(hi/g) = {characteristic_time(scene):.4g} s): "
+          f"run.t_end = {T_END_TC:g} tc, output every {OUTPUT_INTERVAL_TC:g} tc, rest hold {REST_HOLD_TC:g} tc;\n"
+          f"# initial stress: the K0 state, K0 = {k0_default(scene.config):.4g} (Jaky); the walls it builds: "
+          + "; ".join(f"{w['name']} {w['condition']}" + (f" mu = {w['friction']:.4g}" if w["condition"] == "coulomb" else "")
+                      for w in scene.derived["walls"]) + "\n" + text, end="")
+    return 0
+
+
+def _plot(args) -> int:
+    """A quick look at one record: runout and height against t/tc, and the final deposit."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import xarray as xr
+
+    from .plotting import plot_snapshot
+
+    if not Path(args.record).is_file():
+        print(f"sphsand: invalid option: {args.record} does not exist", file=sys.stderr)
+        return 2
+    out = Path(args.out or Path(args.record).with_suffix(".png"))
+    with xr.open_dataset(args.record) as ds:
+        if "runout" not in ds:
+            print(f"sphsand: {args.record} has no runout series (a scene without a probe)", file=sys.stderr)
+            return 2
+        fig, (ax_t, ax_d) = plt.subplots(1, 2, figsize=(12, 4), gridspec_kw={"width_ratios": [1, 1.6]})
+        ax_t.plot(ds.t, ds.runout, label="runout (d - di)/di")
+        ax_t.plot(ds.t, ds.height, label="height h/di")
+        ax_t.set(xlabel="t/tc", title=f"{ds.attrs['title']}: {ds.attrs['stop_reason']}")
+        ax_t.legend()
+        if "snapshot" in ds.dims:
+            plot_snapshot(ds, -1, ax=ax_d)
+        else:
+            ax_d.set_axis_off()
+        fig.tight_layout()
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(out, dpi=120)
+        plt.close(fig)
+    print(out)
     return 0
 
 
@@ -99,6 +165,18 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("--quiet", action="store_true", help="log warnings only (no progress lines)")
     p_check = sub.add_parser("check", help="validate a scene and print the resolved config")
     p_check.add_argument("scene")
+    p_template = sub.add_parser("template", help="print a column or channel template with every default it sets",
+                                description="Print the scene a template builds, with every default filled in, "
+                                            "as YAML to start a scene of one's own from.")
+    p_template.add_argument("kind", choices=["column", "channel"])
+    p_template.add_argument("--aspect-ratio", type=float, default=1.0, help="a = hi/di (channel: height / 0.2 m)")
+    p_template.add_argument("--spacing", type=float, default=0.005, help="particle spacing (m)")
+    p_template.add_argument("--e0", type=float, default=0.95, help="SIMSAND initial void ratio")
+    p_template.add_argument("--custom", action="store_true",
+                            help="print the custom scene it expands into (bodies, walls, domain, initial stress, probe)")
+    p_plot = sub.add_parser("plot", help="a quick look at a record: runout and height against t/tc, the final deposit")
+    p_plot.add_argument("record", help="NetCDF record of a run")
+    p_plot.add_argument("--out", default=None, help="figure to write (default: the record's name with .png)")
     p_status = sub.add_parser("status", help="where a study's runs stand: done, checkpointed or pending")
     p_status.add_argument("study", help="study YAML file")
     p_status.add_argument("--results", default=None, help="the study's results folder (default: results/<name>)")
@@ -110,6 +188,10 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.command == "status":
         return _status(args.study, args.results)
+    if args.command == "template":
+        return _template(args)
+    if args.command == "plot":
+        return _plot(args)
 
     try:
         scene = resolve(args.scene)

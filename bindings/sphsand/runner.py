@@ -101,46 +101,10 @@ def terminate_on_sigterm() -> None:
 
 
 def log_progress(every_seconds: float = 60.0, label: str = "", scene=None):
-    """A `progress` callback for :func:`run` that logs (INFO, logger "sphsand") at most every
-    `every_seconds` of wall time the step, the simulated time (with `scene`, a ResolvedScene:
-    also t/tc and the share of run.t_end), the steps per second since the last line and the
-    wall time left to t_end at that pace (an upper bound: a run stops earlier at rest). The
-    environment variable SPHSAND_PROGRESS_SECONDS overrides the interval."""
-    import os
+    """Progress lines to the log (:class:`sphsand.progress.LogLines`)."""
+    from .progress import LogLines
 
-    every = float(os.environ.get("SPHSAND_PROGRESS_SECONDS", every_seconds))
-    log = logging.getLogger("sphsand")
-    prefix = f"{label}: " if label else ""
-    tc = t_end = None
-    if scene is not None:
-        from .record import characteristic_time
-
-        tc, t_end = characteristic_time(scene), float(scene.config["run"]["t_end"])
-    last = {"wall": wallclock.monotonic(), "steps": None, "t": 0.0}
-
-    def report(steps: int, t: float) -> None:
-        now = wallclock.monotonic()
-        if last["steps"] is None or (last["t"] < 0 <= t):  # the pace's origin: the first call, the release
-            last.update(wall=now, steps=steps, t=t)
-            return
-        if now - last["wall"] < every:
-            return
-        rate = (steps - last["steps"]) / (now - last["wall"])
-        pace = (t - last["t"]) / (now - last["wall"])
-        if t < 0:  # the geostatic stage runs before the release, at negative times
-            log.info(f"{prefix}step {steps}, geostatic stage (t = {t:.4f} s), {rate:.0f} steps/s")
-            last.update(wall=now, steps=steps, t=t)
-            return
-        text = f"{prefix}step {steps}, t = {t:.4f} s"
-        if tc:
-            text += f" (t/tc = {t / tc:.2f}, {100 * t / t_end:.0f} % of t_end)"
-        text += f", {rate:.0f} steps/s"
-        if t_end and pace > 0 and t < t_end:
-            text += f", at most {(t_end - t) / pace:.0f} s left"
-        log.info(text)
-        last.update(wall=now, steps=steps, t=t)
-
-    return report
+    return LogLines(every_seconds, label, scene)
 
 
 def run(scene, progress=None, threads: int | None = None, checkpoint=None,
@@ -189,6 +153,8 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
                         f"tolerance {geo['tolerance']:.3g} J): the release would start out of equilibrium; "
                         "a time step above the stable one, or raise max_time / kinetic_tolerance")
             series.add(0.0, **probe(sim))
+            if hasattr(progress, "sample"):
+                progress.sample({"t": sim.time, **probe(sim)})
             if 0.0 in cfg["output"]["snapshots"]:
                 snapshots.append(probes_mod.snapshot(sim))
             state["release_pe"] = series.values["potential_energy"][0]
@@ -208,6 +174,8 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
             state["k"] += 1
             values = probe(sim)
             series.add(sim.time, **values)
+            if hasattr(progress, "sample"):
+                progress.sample({"t": sim.time, **values})
             if sim.steps >= run_cfg["max_steps"]:
                 stop_reason = "max_steps"
                 break

@@ -92,18 +92,22 @@ def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float
     return stress
 
 
+# the run a template sets, in units of tc = sqrt(hi / g) (Lube et al. 2005 find rest by about 3 tc)
+T_END_TC, OUTPUT_INTERVAL_TC, REST_HOLD_TC = 8.0, 0.05, 0.25
+
+
 def _run_defaults(config: dict, raw: dict, tc: float) -> None:
     run = config["run"]
     given = raw.get("run", {})
     schema = scene_schema()["$defs"]["run"]["properties"]
     if "t_end" not in given:
-        run["t_end"] = 8.0 * tc
+        run["t_end"] = T_END_TC * tc
     if "output_interval" not in given:
-        run["output_interval"] = 0.05 * tc
+        run["output_interval"] = OUTPUT_INTERVAL_TC * tc
     if "geostatic" not in given:
         run["geostatic"] = fill_defaults({}, scene_schema(), schema["geostatic"])
     if "rest" not in given:
-        run["rest"] = fill_defaults({"hold_time": 0.25 * tc}, scene_schema(), schema["rest"])
+        run["rest"] = fill_defaults({"hold_time": REST_HOLD_TC * tc}, scene_schema(), schema["rest"])
 
 
 def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
@@ -131,13 +135,14 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         a, di = float(col["aspect_ratio"]), float(col["base_length"])
         hi = a * di
         length, height = di, hi
-        room = col.get("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
+        room = col.setdefault("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
         base = _base(col, "column", mu_default)
-        mu_wall = col.get("wall_friction", mu_default)
+        mu_wall = col.setdefault("wall_friction", mu_default)
         gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
-        if gate["mode"] == "remove" and "speed" in col.get("gate", {}):
+        if gate["mode"] == "remove" and "speed" in raw.get("column", {}).get("gate", {}):
             raise ConfigError(f"scene: column.gate.speed = {col['gate']['speed']} contradicts column.gate.mode = "
                               "'remove' (the gate is removed at once); allowed: speed with mode 'lift' or 'slide'")
+        col["gate"] = {"mode": "remove"} if gate["mode"] == "remove" else gate
     else:
         if "column" in raw:
             raise ConfigError("scene: column block given with scene = 'channel'; allowed: channel")
@@ -147,7 +152,7 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
         di, hi = length, height
         room = float(ch["runout_room"])
         base = _base(ch, "channel", mu_default)
-        mu_wall = ch.get("wall_friction", mu_default)
+        mu_wall = ch.setdefault("wall_friction", mu_default)
     if length < 4 * dx or height < 4 * dx:
         raise ConfigError(
             f"scene: spacing = {dx} leaves fewer than 4 particles across the {kind} "
