@@ -60,8 +60,9 @@ def test_good_scene_resolves():
     assert s.config["numerics"]["kernel"] == "wendland_c2"
 
 
-def test_every_scene_key_has_a_description():
-    """A user reads the schema as the reference of the scene: no key without its description."""
+def test_every_scene_key_has_a_description_and_a_quantity_its_unit():
+    """A user reads the schema as the reference of the scene: no key without its description,
+    no number or vector without its unit ('-' when dimensionless)."""
     from sphsand.config import scene_schema
 
     missing = []
@@ -70,8 +71,16 @@ def test_every_scene_key_has_a_description():
         if not isinstance(node, dict):
             return
         for key, sub in node.get("properties", {}).items():
-            if isinstance(sub, dict) and "description" not in sub and "$ref" not in sub:
+            if not isinstance(sub, dict):
+                continue
+            ref = sub.get("$ref", "")
+            if "description" not in sub and (not ref or ref.endswith("point")):
                 missing.append(".".join(path + [key]))
+            kind = sub.get("type", [])
+            quantity = {"number", "integer"} & set([kind] if isinstance(kind, str) else kind) or ref.endswith("point") \
+                or (kind == "array" and isinstance(sub.get("items"), dict) and sub["items"].get("type") == "number")
+            if quantity and "unit" not in sub:
+                missing.append(".".join(path + [key]) + " (unit)")
             walk(sub, path + [key])
         for name, sub in node.get("$defs", {}).items():
             walk(sub, [name])
@@ -116,3 +125,17 @@ def test_dotted_keys_make_one_variant_per_combination():
                      "column.base.condition-coulomb_column.base.friction-0.4"]
     assert len(grid_points(study)) == 2
     assert grid_scene(study, 0.5, 0.95, names[1])["column"]["base"] == {"condition": "coulomb", "friction": 0.4}
+
+
+def test_the_scene_reference_page_is_current():
+    """docs/scenes.md is what docs/make_scenes.py writes from the schema and the templates."""
+    import sys
+    from pathlib import Path
+
+    docs = Path(__file__).resolve().parents[1] / "docs"
+    sys.path.insert(0, str(docs))
+    try:
+        import make_scenes
+    finally:
+        sys.path.pop(0)
+    assert make_scenes.PAGE.read_text() == make_scenes.render(), "stale: run python docs/make_scenes.py"

@@ -96,6 +96,21 @@ def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float
 T_END_TC, OUTPUT_INTERVAL_TC, REST_HOLD_TC = 8.0, 0.05, 0.25
 
 
+#: what a template sets where the schema's default would not do (docs/scenes.md lists it)
+TEMPLATE_DEFAULTS = {
+    "run.t_end": f"{T_END_TC:g} tc",
+    "run.output_interval": f"{OUTPUT_INTERVAL_TC:g} tc",
+    "run.geostatic": "on, with its defaults",
+    "run.rest": f"on, hold_time {REST_HOLD_TC:g} tc",
+    "column.runout_room": "max(2, 2.5 (d - di)/di of Lube et al. 2005 at a, + 1)",
+    "column.wall_friction": "tan(phi_c / 2)",
+    "channel.wall_friction": "tan(phi_c / 2)",
+    "column.base.friction": "tan(phi_c / 2) (condition coulomb)",
+    "channel.base.friction": "tan(phi_c / 2) (condition coulomb)",
+    "geostatic_stress.k0": "1 - sin(phi_c) (Jaky)",
+}
+
+
 def _run_defaults(config: dict, raw: dict, tc: float) -> None:
     run = config["run"]
     given = raw.get("run", {})

@@ -14,8 +14,9 @@ properties:
     enum: [custom, column, channel]
     default: custom
   dimension: {enum: [2, 3], default: 2, description: "2 = plane strain, 3 = 3D"}
-  spacing: {type: number, exclusiveMinimum: 0, maximum: 1, description: "initial particle spacing dx (m)"}
+  spacing: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 1, description: "initial particle spacing dx (m)"}
   gravity:
+    unit: "m/s^2"
     type: array
     items: {type: number}
     minItems: 2
@@ -27,8 +28,8 @@ properties:
     required: [lower, upper]
     description: "box a material particle must stay in (m); leaving it stops the run"
     properties:
-      lower: {$ref: "#/$defs/point"}
-      upper: {$ref: "#/$defs/point"}
+      lower: {unit: "m", $ref: "#/$defs/point", description: "the lowest corner"}
+      upper: {unit: "m", $ref: "#/$defs/point", description: "the highest corner"}
   material: {$ref: "#/$defs/material"}
   bodies:
     type: array
@@ -70,11 +71,12 @@ $defs:
         minLength: 1
         description: "named parameter set: a built-in one (toyoura: SIMSAND Toyoura sand of Yin et al. 2018; bui2008_aluminium: the Drucker-Prager aluminium bars of Bui et al. 2008), or the path of a YAML set file of one's own ending in .yaml (keys model, parameters, density, description, source; relative to the working directory); `parameters` override its entries"
       density:
+        unit: "kg/m^3"
         type: number
         minimum: 100
         maximum: 20000
         description: "initial density (kg/m^3); for simsand default specific_gravity * 1000 / (1 + e0)"
-      specific_gravity: {type: number, minimum: 1.5, maximum: 4.0, default: 2.65, description: "G_s of the grains"}
+      specific_gravity: {unit: "-", type: number, minimum: 1.5, maximum: 4.0, default: 2.65, description: "G_s of the grains"}
       parameters: {type: object, default: {}, description: "model parameters (see the model's block)"}
     allOf:
       - if: {properties: {model: {const: linear_elastic}}}
@@ -88,43 +90,43 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
-      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
+      youngs_modulus: {unit: "Pa", type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
+      poisson_ratio: {unit: "-", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
 
   drucker_prager:
     type: object
     additionalProperties: false
     properties:
-      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
-      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
-      friction_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "phi (deg)"}
-      dilatancy_angle: {type: number, minimum: 0, exclusiveMaximum: 90, default: 0, description: "psi (deg), <= phi"}
-      cohesion: {type: number, minimum: 0, default: 0, description: "c (Pa)"}
+      youngs_modulus: {unit: "Pa", type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
+      poisson_ratio: {unit: "-", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
+      friction_angle: {unit: "deg", type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "friction angle phi"}
+      dilatancy_angle: {unit: "deg", type: number, minimum: 0, exclusiveMaximum: 90, default: 0, description: "dilatancy angle psi, at most phi"}
+      cohesion: {unit: "Pa", type: number, minimum: 0, default: 0, description: "cohesion c"}
 
   simsand:
     type: object
     additionalProperties: false
     properties:
-      bulk_modulus_ref: {type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "K0 (-)"}
-      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "nu"}
-      elastic_exponent: {type: number, minimum: 0, exclusiveMaximum: 1, description: "n"}
-      friction_angle_cs: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 60, description: "phi_mu (deg)"}
-      void_ratio_ref: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 2.97, description: "e_ref"}
-      csl_lambda: {type: number, minimum: 0, maximum: 1, description: "lambda of the CSL"}
-      csl_xi: {type: number, exclusiveMinimum: 0, maximum: 2, description: "xi of the CSL"}
-      dilatancy_constant: {type: number, exclusiveMinimum: 0, maximum: 10, description: "A_d"}
-      hardening_constant: {type: number, exclusiveMinimum: 0, maximum: 1, description: "k_p"}
-      interlocking_peak: {type: number, minimum: 0, maximum: 20, description: "n_p"}
-      interlocking_pt: {type: number, minimum: 0, maximum: 20, description: "n_d"}
-      atmospheric_pressure: {type: number, minimum: 1.0e4, maximum: 1.0e6, description: "p_at (Pa)"}
-      initial_void_ratio: {type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2, description: "e0"}
-      min_pressure: {type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "stiffness floor p_min (Pa)"}
-      tension_cutoff: {type: number, minimum: 0, maximum: 1.0e5, description: "apex p_t (Pa)"}
-      void_ratio_lower: {type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or above this (-)"}
-      void_ratio_upper: {type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or below this (-)"}
-      yield_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "convergence of the return mapping: |f| below this times max(p', p_min) (-)"}
-      max_substep_strain: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "a step's strain increment is split into sub-steps of at most this per component (-)"}
-      max_iterations: {type: integer, minimum: 1, maximum: 1000, description: "iterations of the cutting-plane fallback return (the Newton return stops at 12 and hands over to it)"}
+      bulk_modulus_ref: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "reference bulk modulus K0: K = K0 p_at (2.97 - e)^2 / (1 + e) (p'/p_at)^n (Yin et al. 2018, Table 1)"}
+      poisson_ratio: {unit: "-", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu, G from K"}
+      elastic_exponent: {unit: "-", type: number, minimum: 0, exclusiveMaximum: 1, description: "elastic exponent n of the pressure dependence of K and G"}
+      friction_angle_cs: {unit: "deg", type: number, exclusiveMinimum: 0, exclusiveMaximum: 60, description: "critical-state friction angle phi_mu (= phi_c)"}
+      void_ratio_ref: {unit: "-", type: number, exclusiveMinimum: 0, exclusiveMaximum: 2.97, description: "reference void ratio e_ref of the critical-state line e_c = e_ref - lambda (p'/p_at)^xi"}
+      csl_lambda: {unit: "-", type: number, minimum: 0, maximum: 1, description: "slope lambda of the critical-state line"}
+      csl_xi: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2, description: "exponent xi of the critical-state line"}
+      dilatancy_constant: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 10, description: "dilatancy constant A_d of the flow rule dg/dp' = A_d (M_pt - q/p')"}
+      hardening_constant: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1, description: "plastic modulus constant k_p of the hardening H = M_p eps_d^p / (k_p + eps_d^p)"}
+      interlocking_peak: {unit: "-", type: number, minimum: 0, maximum: 20, description: "interlocking exponent n_p of the peak friction tan phi_p = (e_c/e)^n_p tan phi_mu"}
+      interlocking_pt: {unit: "-", type: number, minimum: 0, maximum: 20, description: "interlocking exponent n_d of the phase-transformation friction tan phi_pt = (e/e_c)^n_d tan phi_mu"}
+      atmospheric_pressure: {unit: "Pa", type: number, minimum: 1.0e4, maximum: 1.0e6, description: "atmospheric pressure p_at, the reference pressure"}
+      initial_void_ratio: {unit: "-", type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2, description: "initial void ratio e0 (a study's grid sets it)"}
+      min_pressure: {unit: "Pa", type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "stiffness floor p_min (Pa)"}
+      tension_cutoff: {unit: "Pa", type: number, minimum: 0, maximum: 1.0e5, description: "apex p_t (Pa)"}
+      void_ratio_lower: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or above this (-)"}
+      void_ratio_upper: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or below this (-)"}
+      yield_tolerance: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "convergence of the return mapping: |f| below this times max(p', p_min) (-)"}
+      max_substep_strain: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 0.1, description: "a step's strain increment is split into sub-steps of at most this per component (-)"}
+      max_iterations: {unit: "count", type: integer, minimum: 1, maximum: 1000, description: "iterations of the cutting-plane fallback return (the Newton return stops at 12 and hands over to it)"}
 
   body:
     type: object
@@ -139,19 +141,19 @@ $defs:
         required: [centre, radius]
         description: "2D disc (lattice points within the radius), or a ring with inner_radius"
         properties:
-          centre: {$ref: "#/$defs/point"}
-          radius: {type: number, exclusiveMinimum: 0, description: "outer radius (m)"}
-          inner_radius: {type: number, minimum: 0, default: 0, description: "points at distance >= inner_radius from the centre (a ring)"}
+          centre: {unit: "m", $ref: "#/$defs/point", description: "centre of the disc"}
+          radius: {unit: "m", type: number, exclusiveMinimum: 0, description: "outer radius (m)"}
+          inner_radius: {unit: "m", type: number, minimum: 0, default: 0, description: "points at distance >= inner_radius from the centre (a ring)"}
       box:
         type: object
         description: "an axis-aligned box from lower to upper (m), filled on the lattice"
         additionalProperties: false
         required: [lower, upper]
         properties:
-          lower: {$ref: "#/$defs/point"}
-          upper: {$ref: "#/$defs/point"}
-      velocity: {$ref: "#/$defs/point", description: "initial velocity (m/s)"}
-      angular_velocity: {type: number, description: "initial rigid rotation about the box centre (rad/s, 2D)"}
+          lower: {unit: "m", $ref: "#/$defs/point", description: "the lowest corner"}
+          upper: {unit: "m", $ref: "#/$defs/point", description: "the highest corner"}
+      velocity: {unit: "m/s", $ref: "#/$defs/point", description: "initial velocity (m/s)"}
+      angular_velocity: {unit: "rad/s", type: number, description: "initial rigid rotation about the box centre (rad/s, 2D)"}
 
   wall:
     type: object
@@ -159,20 +161,21 @@ $defs:
     required: [name, normal, span]
     properties:
       name: {type: string, minLength: 1, description: "the wall's name (records and messages)"}
-      normal: {$ref: "#/$defs/point", description: "unit normal pointing into the material"}
+      normal: {unit: "-", $ref: "#/$defs/point", description: "unit normal pointing into the material"}
       span:
+        unit: "m"
         type: array
         minItems: 2
         maxItems: 2
         items: {$ref: "#/$defs/point"}
         description: "two opposite corners of the wall on its plane (m)"
       condition: {enum: [no_slip, free_slip, coulomb], default: coulomb, description: "no_slip: a fixed boundary of the material (mirrored velocity, the material's shear); free_slip: a symmetry plane; coulomb: a rigid plate with Coulomb friction `friction` (docs/method.md, Walls)"}
-      friction: {type: number, minimum: 0, maximum: 10, default: 0.28, description: "Coulomb mu"}
-      velocity: {$ref: "#/$defs/point", description: "prescribed velocity (m/s), default zero"}
-      motion_start: {type: number, minimum: 0, default: 0, description: "time the motion starts (s, after release)"}
-      motion_end: {type: [number, "null"], minimum: 0, default: null, description: "time the prescribed motion stops (s); null: never"}
-      removal_time: {type: [number, "null"], minimum: 0, default: null, description: "time the wall is removed (s, after release)"}
-      layers: {type: integer, minimum: 1, maximum: 8, default: 3, description: "dummy particle layers"}
+      friction: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.28, description: "Coulomb friction coefficient mu of a coulomb wall"}
+      velocity: {unit: "m/s", $ref: "#/$defs/point", description: "prescribed velocity (m/s), default zero"}
+      motion_start: {unit: "s", type: number, minimum: 0, default: 0, description: "time the motion starts (s, after release)"}
+      motion_end: {unit: "s", type: [number, "null"], minimum: 0, default: null, description: "time the prescribed motion stops (s); null: never"}
+      removal_time: {unit: "s", type: [number, "null"], minimum: 0, default: null, description: "time the wall is removed (s, after release)"}
+      layers: {unit: "count", type: integer, minimum: 1, maximum: 8, default: 3, description: "layers of dummy particles behind the wall (3 cover the support 2h at h/dx = 1.5)"}
       role: {enum: [fixed, gate], default: fixed, description: "a label of what the wall is for, carried into the record; it changes nothing: a wall's behaviour comes from velocity, motion_start, motion_end and removal_time (times count from the release, so every wall stands during the geostatic stage)"}
 
   geostatic_stress:
@@ -180,8 +183,8 @@ $defs:
     additionalProperties: false
     description: "custom scenes: start from the geostatic state, vertical stress -rho g (surface - z) and K0 times it in every horizontal direction (a column or channel template sets its own); pair it with run.geostatic to let it settle"
     properties:
-      surface: {type: number, description: "height z of the free surface the depth is measured from (m); default: the top of the bodies (the highest particle + spacing/2)"}
-      k0: {type: number, minimum: 0, maximum: 5, description: "lateral earth pressure coefficient K0 (-); default Jaky's 1 - sin(phi_c) for a frictional model, nu / (1 - nu) for a linear elastic one"}
+      surface: {unit: "m", type: number, description: "height z of the free surface the depth is measured from (m); default: the top of the bodies (the highest particle + spacing/2)"}
+      k0: {unit: "-", type: number, minimum: 0, maximum: 5, description: "lateral earth pressure coefficient K0 (-); default Jaky's 1 - sin(phi_c) for a frictional model, nu / (1 - nu) for a linear elastic one"}
 
   probe:
     type: object
@@ -189,9 +192,9 @@ $defs:
     required: [reference_length]
     description: "custom scenes: record the flow front d and the deposit height h as for a column, with runout (d - L)/L and height h/L (docs/outputs.md); a template sets its own"
     properties:
-      origin: {$ref: "#/$defs/point", description: "where the front is measured from along the flow axis and the height from, upwards (m); default: the bodies' rear end along the flow axis and their bottom"}
+      origin: {unit: "m", $ref: "#/$defs/point", description: "where the front is measured from along the flow axis and the height from, upwards (m); default: the bodies' rear end along the flow axis and their bottom"}
       flow_axis: {enum: [x, -x, y, -y], default: x, description: "the direction the material runs out in (y: 3D only)"}
-      reference_length: {type: number, exclusiveMinimum: 0, description: "L, the initial length of the material along the flow axis (m); the runout is (d - L)/L and the height h/L"}
+      reference_length: {unit: "m", type: number, exclusiveMinimum: 0, description: "L, the initial length of the material along the flow axis (m); the runout is (d - L)/L and the height h/L"}
 
   column:
     type: object
@@ -199,12 +202,12 @@ $defs:
     required: [aspect_ratio]
     description: "granular column against a back wall, held by a gate (Yin et al. 2018, Figs. 7-14)"
     properties:
-      aspect_ratio: {type: number, exclusiveMinimum: 0, maximum: 20, description: "a = hi / di"}
-      base_length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "di (m)"}
-      slab_thickness: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "3D slab thickness (m)"}
-      runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, description: "length of base ahead of the gate in units of di; default from the Lube law"}
+      aspect_ratio: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 20, description: "a = hi / di"}
+      base_length: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "di (m)"}
+      slab_thickness: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "3D slab thickness (m)"}
+      runout_room: {unit: "di", type: number, exclusiveMinimum: 0, maximum: 100, description: "length of base ahead of the gate in units of di; default from the Lube law"}
       base: {$ref: "#/$defs/base"}
-      wall_friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the back wall and the gate (-); default tan(phi_c/2)"}
+      wall_friction: {unit: "-", type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the back wall and the gate (-); default tan(phi_c/2)"}
       gate: {$ref: "#/$defs/gate"}
 
   channel:
@@ -212,11 +215,11 @@ $defs:
     additionalProperties: false
     description: "rectangular channel of Bui et al. (2008): the right wall moves away"
     properties:
-      length: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.2, description: "length of the block (m)"}
-      height: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "height of the block (m); a study's grid sets it to a x length"}
-      wall_speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "m/s"}
-      runout_room: {type: number, exclusiveMinimum: 0, maximum: 100, default: 2.5, description: "base length ahead of the moving wall in units of length"}
-      wall_friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the fixed and the moving wall (-); default tan(phi_c/2)"}
+      length: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.2, description: "length of the block (m)"}
+      height: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "height of the block (m); a study's grid sets it to a x length"}
+      wall_speed: {unit: "m/s", type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "speed of the moving wall away from the block"}
+      runout_room: {unit: "length", type: number, exclusiveMinimum: 0, maximum: 100, default: 2.5, description: "base length ahead of the moving wall in units of length"}
+      wall_friction: {unit: "-", type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the fixed and the moving wall (-); default tan(phi_c/2)"}
       base: {$ref: "#/$defs/base"}
 
   base:
@@ -229,69 +232,73 @@ $defs:
         enum: [no_slip, coulomb, free_slip]
         default: no_slip
         description: "no_slip: the fixed base (dummies mirror the velocity and carry the sand's stress, shear included); coulomb: a plate with Coulomb friction `friction`; free_slip: frictionless"
-      friction: {type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the base (-), with condition 'coulomb' only; default tan(phi_c/2)"}
+      friction: {unit: "-", type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the base (-), with condition 'coulomb' only; default tan(phi_c/2)"}
 
   gate:
     type: object
+    description: "how the column's gate opens at the release"
     additionalProperties: false
     properties:
       mode: {enum: [remove, lift, slide], default: remove, description: "remove: the gate vanishes at t = 0; lift: it rises at `speed`; slide: it moves away horizontally at `speed`"}
-      speed: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "lift/slide speed (m/s)"}
+      speed: {unit: "m/s", type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "lift/slide speed (m/s)"}
 
   numerics:
     type: object
+    description: "the numerical method: kernel, time step, artificial viscosity and stress, gradient correction, neighbour search, threads (docs/method.md)"
     additionalProperties: false
     default: {}
     properties:
       kernel: {enum: [wendland_c2, cubic_spline], default: wendland_c2, description: "smoothing kernel"}
-      h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.5, description: "smoothing length ratio h/dx"}
-      cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "time step factor: dt = cfl h / max(c + |v|) (-)"}
-      force_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, description: "force criterion of the time step: dt <= force_factor sqrt(h / max|a|) (-)"}
-      max_dt: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "upper bound of dt (s)"}
-      time_step: {type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null, description: "fixed time step (s) instead of the adaptive one (cfl, force_factor, max_dt); checked every step against the acoustic limit h/(c+|v|): the run stops (refused at the start) when it exceeds it"}
-      viscosity_alpha: {type: number, minimum: 0, maximum: 10, default: 0.1, description: "Monaghan artificial viscosity, linear term (-)"}
-      viscosity_beta: {type: number, minimum: 0, maximum: 10, default: 0.0, description: "Monaghan artificial viscosity, quadratic term (-)"}
+      h_over_dx: {unit: "-", type: number, minimum: 1.0, maximum: 2.5, default: 1.5, description: "smoothing length ratio h/dx"}
+      cfl: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "time step factor: dt = cfl h / max(c + |v|) (-)"}
+      force_factor: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, description: "force criterion of the time step: dt <= force_factor sqrt(h / max|a|) (-)"}
+      max_dt: {unit: "s", type: [number, "null"], exclusiveMinimum: 0, default: null, description: "upper bound of dt (s)"}
+      time_step: {unit: "s", type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null, description: "fixed time step (s) instead of the adaptive one (cfl, force_factor, max_dt); checked every step against the acoustic limit h/(c+|v|): the run stops (refused at the start) when it exceeds it"}
+      viscosity_alpha: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.1, description: "Monaghan artificial viscosity, linear term (-)"}
+      viscosity_beta: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.0, description: "Monaghan artificial viscosity, quadratic term (-)"}
       artificial_stress: {type: boolean, default: false, description: "the artificial stress of Gray, Monaghan & Swift (2001) against the tensile instability"}
-      artificial_stress_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.3, description: "its factor epsilon (-)"}
-      artificial_stress_exponent: {type: number, minimum: 1, maximum: 10, default: 4.0, description: "its exponent n on W(r) / W(dx) (-)"}
+      artificial_stress_epsilon: {unit: "-", type: number, minimum: 0, maximum: 1, default: 0.3, description: "its factor epsilon (-)"}
+      artificial_stress_exponent: {unit: "-", type: number, minimum: 1, maximum: 10, default: 4.0, description: "its exponent n on W(r) / W(dx) (-)"}
       gradient_correction: {type: boolean, default: true, description: "Bonet & Lok (1999) corrected velocity gradient (objective under rigid rotation near free surfaces)"}
-      correction_floor: {type: number, minimum: 0, maximum: 1, default: 0.2, description: "the Bonet-Lok correction applies where the smallest singular value of the moment matrix M is at least this (M = I with a full support, 0.5 at a flat free surface, 0.25 at a corner); below it the plain gradient (an ill-conditioned correction feeds energy into thin fronts and spray)"}
-      damping: {type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
-      sort_interval: {type: integer, minimum: 0, maximum: 100000, default: 50, description: "re-sort the material particles by cell every n steps (memory locality; 0 = never). Changes the cost and the summation order (round-off), not the scheme"}
-      neighbour_skin: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "Verlet skin as a fraction of the kernel support 2h: neighbour candidates within (1 + skin) 2h are reused until a particle has moved skin h (0 = rebuilt every step). Changes the cost, not the result"}
-      max_particles: {type: integer, minimum: 1, maximum: 1000000000, default: 5000000, description: "refuse scenes with more material particles (a guard against a mistyped spacing exhausting memory)"}
-      threads: {type: integer, minimum: 0, maximum: 1024, default: 0, description: "OpenMP threads, 0 = environment default"}
+      correction_floor: {unit: "-", type: number, minimum: 0, maximum: 1, default: 0.2, description: "the Bonet-Lok correction applies where the smallest singular value of the moment matrix M is at least this (M = I with a full support, 0.5 at a flat free surface, 0.25 at a corner); below it the plain gradient (an ill-conditioned correction feeds energy into thin fronts and spray)"}
+      damping: {unit: "1/s", type: number, minimum: 0, default: 0.0, description: "viscous damping during the whole run (1/s)"}
+      sort_interval: {unit: "steps", type: integer, minimum: 0, maximum: 100000, default: 50, description: "re-sort the material particles by cell every n steps (memory locality; 0 = never). Changes the cost and the summation order (round-off), not the scheme"}
+      neighbour_skin: {unit: "-", type: number, minimum: 0, maximum: 1, default: 0.05, description: "Verlet skin as a fraction of the kernel support 2h: neighbour candidates within (1 + skin) 2h are reused until a particle has moved skin h (0 = rebuilt every step). Changes the cost, not the result"}
+      max_particles: {unit: "count", type: integer, minimum: 1, maximum: 1000000000, default: 5000000, description: "refuse scenes with more material particles (a guard against a mistyped spacing exhausting memory)"}
+      threads: {unit: "count", type: integer, minimum: 0, maximum: 1024, default: 0, description: "OpenMP threads, 0 = environment default"}
 
   run:
     type: object
+    description: "how long and in which stages the scene runs, and when it stops"
     additionalProperties: false
     default: {}
     properties:
-      t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e4, default: 1.0, description: "end time (s, after release)"}
-      output_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 0.01, description: "time-series interval (s)"}
-      max_steps: {type: integer, minimum: 1, maximum: 1000000000000, default: 1000000000, description: "the run stops after this many steps (stop reason max_steps)"}
-      checkpoint_interval: {type: number, minimum: 0, maximum: 1.0e6, default: 600, description: "wall-clock seconds between checkpoints of the release stage, written at output times when the run has a checkpoint path (CLI --checkpoint, the workflow); 0 = only on SIGTERM"}
+      t_end: {unit: "s", type: number, exclusiveMinimum: 0, maximum: 1.0e4, default: 1.0, description: "end time (s, after release)"}
+      output_interval: {unit: "s", type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 0.01, description: "time-series interval (s)"}
+      max_steps: {unit: "count", type: integer, minimum: 1, maximum: 1000000000000, default: 1000000000, description: "the run stops after this many steps (stop reason max_steps)"}
+      checkpoint_interval: {unit: "s", type: number, minimum: 0, maximum: 1.0e6, default: 600, description: "wall-clock seconds between checkpoints of the release stage, written at output times when the run has a checkpoint path (CLI --checkpoint, the workflow); 0 = only on SIGTERM"}
       geostatic:
         type: object
         additionalProperties: false
         description: "damped gravity stage before the release; off when absent"
         properties:
-          damping_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.5, description: "zeta: c_d = 2 zeta omega_1, omega_1 = pi c / (2 H) the lowest column mode"}
-          kinetic_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: "stop when KE < tolerance * m g H"}
-          max_time: {type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 2.0, description: "s"}
+          damping_ratio: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.5, description: "zeta: c_d = 2 zeta omega_1, omega_1 = pi c / (2 H) the lowest column mode"}
+          kinetic_tolerance: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: "stop when KE < tolerance * m g H"}
+          max_time: {unit: "s", type: number, exclusiveMinimum: 0, maximum: 1.0e3, default: 2.0, description: "the longest the stage may take before the run stops (failed)"}
       rest:
         type: object
         additionalProperties: false
         description: "stop at rest: KE below fraction * released potential energy for hold_time"
         properties:
-          fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4, description: "kinetic energy below this fraction of the released potential energy counts as rest (-)"}
-          hold_time: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.1, description: "s"}
-      energy_growth_limit: {type: number, exclusiveMinimum: 0, default: 0.05, description: "guard: KE may exceed the released PE by at most this fraction"}
+          fraction: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4, description: "kinetic energy below this fraction of the released potential energy counts as rest (-)"}
+          hold_time: {unit: "s", type: number, exclusiveMinimum: 0, maximum: 100, default: 0.1, description: "how long the kinetic energy must stay below the fraction; a template sets 0.25 tc"}
+      energy_growth_limit: {unit: "-", type: number, exclusiveMinimum: 0, default: 0.05, description: "guard: KE may exceed the released PE by at most this fraction"}
 
   output:
     type: object
+    description: "what is recorded beyond the time series: particle snapshots"
     additionalProperties: false
     default: {}
     properties:
-      snapshots: {type: array, items: {type: number, minimum: 0}, default: [], description: "snapshot times (s, after release)"}
+      snapshots: {unit: "s", type: array, items: {type: number, minimum: 0}, default: [], description: "snapshot times (s, after release)"}
       final_snapshot: {type: boolean, default: true, description: "add the final state to the snapshots"}
