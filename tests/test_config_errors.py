@@ -139,3 +139,11 @@ def test_the_scene_reference_page_is_current():
     finally:
         sys.path.pop(0)
     assert make_scenes.PAGE.read_text() == make_scenes.render(), "stale: run python docs/make_scenes.py"
+
+
+def test_every_shipped_scene_resolves():
+    from pathlib import Path
+
+    for path in sorted((Path(__file__).resolve().parents[1] / "studies" / "scenes").glob("*.yaml")):
+        scene = resolve(path)
+        assert scene.derived["n_particles"] > 0, path
