@@ -41,6 +41,17 @@ CASES = [
     ("contradictory set and model", mutate(["material", "model"], "simsand"), ["material.set", "bui2008_aluminium", "contradicts"]),
     ("dilatancy above friction", {**GOOD, "material": {"model": "drucker_prager", "set": "bui2008_aluminium", "parameters": {"dilatancy_angle": 30}}},
      ["dilatancy_angle", "30", "friction_angle"]),
+    # keys that would change nothing are refused, not ignored
+    ("artificial stress factor without it", {**GOOD, "numerics": {"artificial_stress_epsilon": 0.2}},
+     ["numerics.artificial_stress_epsilon", "artificial_stress = false", "ignored"]),
+    ("correction floor without the correction", {**GOOD, "numerics": {"gradient_correction": False, "correction_floor": 0.1}},
+     ["numerics.correction_floor", "gradient_correction"]),
+    ("friction on a no-slip wall", mutate(["walls", 0], {**GOOD["walls"][0], "condition": "no_slip", "friction": 0.3}),
+     ["walls[0].friction", "no_slip", "ignored"]),
+    ("specific gravity of a non-sand", mutate(["material", "specific_gravity"], 2.7), ["specific_gravity", "ignored", "simsand"]),
+    ("slab thickness in 2D", {"scene": "column", "spacing": 0.02, "column": {"aspect_ratio": 1, "slab_thickness": 0.04},
+                              "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}}},
+     ["column.slab_thickness", "2D", "dimension: 3"]),
 ]
 
 

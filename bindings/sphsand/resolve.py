@@ -143,6 +143,30 @@ def _walls(config: dict, dim: int) -> list[dict]:
     return out
 
 
+def _refuse_ignored(raw: dict) -> None:
+    """Keys that would change nothing in the scene as written are refused, not ignored."""
+    numerics = raw.get("numerics", {})
+    pairs = [("artificial_stress_epsilon", "artificial_stress", False), ("artificial_stress_exponent", "artificial_stress", False),
+             ("correction_floor", "gradient_correction", True)]
+    for key, switch, default in pairs:
+        if key in numerics and not numerics.get(switch, default):
+            raise ConfigError(f"scene: numerics.{key} = {numerics[key]} is given with numerics.{switch} = false (it "
+                              f"would be ignored); allowed: {key} with {switch}: true")
+    for k, wall in enumerate(raw.get("walls", [])):
+        if "friction" in wall and wall.get("condition", "coulomb") != "coulomb":
+            raise ConfigError(f"scene: walls[{k}].friction = {wall['friction']} with condition = {wall['condition']!r} "
+                              "(no friction law on that wall: it would be ignored); allowed: friction with condition "
+                              "'coulomb'")
+    material = raw.get("material", {})
+    if "specific_gravity" in material and (material.get("model") != "simsand" or "density" in material):
+        raise ConfigError(f"scene: material.specific_gravity = {material['specific_gravity']} would be ignored (it sets "
+                          "the density of a simsand material from e0 when material.density is not given); allowed: "
+                          "one of density and specific_gravity, specific_gravity with model 'simsand'")
+    if "slab_thickness" in raw.get("column", {}) and int(raw.get("dimension", 2)) != 3:
+        raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
+                          "ignored); allowed: slab_thickness with dimension: 3")
+
+
 def _inside(point, lower, upper, tol) -> bool:
     p = np.asarray(point)
     return bool(np.all(p >= np.asarray(lower) - tol) and np.all(p <= np.asarray(upper) + tol))
@@ -154,6 +178,7 @@ def resolve(source) -> ResolvedScene:
 
     raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
     config = load(raw)
+    _refuse_ignored(raw)
     extras: dict = {}
     if config.get("scene", "custom") != "custom":
         from . import scenes
