@@ -132,8 +132,7 @@ def test_cluster_path_with_local_submit_script(tmp_path):
 def test_study_variants_combine_into_a_convergence_table(tmp_path):
     """Variants add a grid axis: one record per (a, e0, variant), combined with a `variant`
     dimension; the table compares each variant with the finest spacing, which deviates by 0."""
-    sys.path.insert(0, str(ROOT))
-    from analysis.convergence import table
+    from sphsand.convergence import table
     from sphsand.study import combine, grid_points, load_study, reference_variant, run_point
 
     study = load_study({

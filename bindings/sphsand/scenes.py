@@ -24,22 +24,8 @@ import math
 import numpy as np
 
 from . import materials
+from .lube import lube_runout
 from .config import ConfigError, fill_defaults, scene_schema
-
-
-def lube_runout(a: float) -> float:
-    """Lube et al. (2005): (d - di)/di = 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8), linear between."""
-    if a <= 1.8:
-        return 1.2 * a
-    if a >= 2.8:
-        return 1.9 * a ** (2 / 3)
-    lo, hi = 1.2 * 1.8, 1.9 * 2.8 ** (2 / 3)
-    return lo + (hi - lo) * (a - 1.8) / 1.0
-
-
-def lube_height(a: float) -> float:
-    """Lube et al. (2005): h/di = a (a < 1.15), a^(2/5) (a > 1.15)."""
-    return a if a <= 1.15 else a ** 0.4
 
 
 def _friction_default(config: dict) -> float:

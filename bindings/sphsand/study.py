@@ -22,9 +22,7 @@ import yaml
 from . import _core, __version__, checkpoint, io, record, richardson, runner
 from .config import ConfigError, fill_defaults, read_yaml, validate
 from .resolve import resolve
-from .scenes import lube_height, lube_runout
-
-ROOT = Path(__file__).resolve().parents[2]
+from .lube import lube_height, lube_runout
 
 
 def study_schema(path: str | Path | None = None) -> dict:

@@ -1,14 +1,12 @@
 """Snakemake job: the convergence table and the Pareto plot of a study with variants."""
 import logging
-import sys
 from pathlib import Path
 
 import matplotlib
 import xarray as xr
 
 matplotlib.use("Agg")
-sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # the repository: analysis/
-from analysis.convergence import pareto_plot, table  # noqa: E402
+from sphsand.convergence import pareto_plot, table  # noqa: E402
 from sphsand.study import load_study, reference_variant  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821

@@ -10,9 +10,22 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from sphsand.richardson import FLAGS
-from sphsand.scenes import lube_height, lube_runout
-from sphsand.study import finest
+from .richardson import FLAGS
+
+def lube_runout(a: float) -> float:
+    """Lube et al. (2005): (d - di)/di = 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8), linear between."""
+    if a <= 1.8:
+        return 1.2 * a
+    if a >= 2.8:
+        return 1.9 * a ** (2 / 3)
+    lo, hi = 1.2 * 1.8, 1.9 * 2.8 ** (2 / 3)
+    return lo + (hi - lo) * (a - 1.8) / 1.0
+
+
+def lube_height(a: float) -> float:
+    """Lube et al. (2005): h/di = a (a < 1.15), a^(2/5) (a > 1.15)."""
+    return a if a <= 1.15 else a ** 0.4
+
 
 RUNOUT_RANGES = {"linear": (0.0, 1.8), "transition": (1.8, 2.8), "power": (2.8, np.inf)}
 HEIGHT_RANGES = {"linear": (0.0, 1.15), "power": (1.15, np.inf)}
@@ -28,6 +41,8 @@ def deviation_table(full) -> pd.DataFrame:
     and that deviation's numerical error (the limit's error bar over Lube's value), with the
     convergence flag. A single-spacing study's deviation carries no numerical error here: see
     docs/validation.md for the error expected at each spacing."""
+    from .study import finest
+
     ds = finest(full)
     rows = []
     for a in ds.aspect_ratio.values:

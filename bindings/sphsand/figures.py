@@ -10,11 +10,11 @@ import json
 import matplotlib.pyplot as plt
 import numpy as np
 
-from sphsand import io
-from sphsand.plotting import free_surface
-from sphsand.probes import failure_line
-from sphsand.scenes import lube_height, lube_runout
-from sphsand.study import finest
+from . import io
+from .lube import lube_height, lube_runout
+from .plotting import free_surface
+from .probes import failure_line
+from .study import finest
 
 
 def _grid(paths):
