@@ -123,3 +123,26 @@ def test_a_ladder_and_variants_together_are_refused():
         load_study({"name": "both", "scene": {"scene": "column", "material": {"model": "simsand", "set": "toyoura"}},
                     "grid": {"aspect_ratio": [1.0], "e0": [0.95]}, "resolution": {"ladder": [0.02, 0.01]},
                     "variants": [{"name": "x", "spacing": 0.02}]})
+
+
+def test_expected_error_table_interpolates_and_marks_its_edges():
+    """The single-run error estimate (sphsand.accuracy): exact at the table's nodes, between
+    them in log a and log(di/dx), the nearest edge outside (marked); only for the template column
+    with SIMSAND on its default base and numerics."""
+    from sphsand import accuracy, resolve
+
+    data = accuracy.table()
+    a, n = data["aspect_ratio"], data["particles_across"]
+    for i, ai in enumerate(a):
+        for j, nj in enumerate(n):
+            got = accuracy.expected_error(ai, nj)
+            assert got["runout"] == pytest.approx(data["runout"][i, j]) and not got["outside"]
+    mid = accuracy.expected_error((a[0] * a[1]) ** 0.5, n[0])
+    assert mid["runout"] == pytest.approx(0.5 * (data["runout"][0, 0] + data["runout"][1, 0]))
+    edge = accuracy.expected_error(a[-1] * 2, n[-1] * 2)
+    assert edge["outside"] and edge["runout"] == pytest.approx(data["runout"][-1, -1])
+    column = {"scene": "column", "spacing": 0.0125, "column": {"aspect_ratio": 1.5},
+              "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}}}
+    assert accuracy.for_scene(resolve(column))["runout"] == pytest.approx(accuracy.expected_error(1.5, 8)["runout"])
+    assert accuracy.for_scene(resolve({**column, "column": {"aspect_ratio": 1.5, "base": {"condition": "coulomb"}}})) is None
+    assert accuracy.for_scene(resolve({**column, "numerics": {"viscosity_alpha": 0.2}})) is None

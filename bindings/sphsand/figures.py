@@ -26,7 +26,8 @@ def _grid(paths):
 def fig11(paths, out):
     """Final runout and height against a, with Lube's laws. On a spacing ladder: the finest
     rung's values, and the limits at zero spacing with their error bars where the ladder is in
-    the asymptotic range (convergence_flag 0 or 3)."""
+    the asymptotic range (convergence_flag 0 or 3). At one spacing: also the converged values
+    the expected error of that spacing implies (sphsand.accuracy), marked as estimates."""
     full = io.open_record(paths[0])
     ds = finest(full)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
@@ -44,6 +45,11 @@ def fig11(paths, out):
                                  yerr=full[f"{what}_error"].sel(e0=e0).values[ok], fmt="s", mfc="none",
                                  color=line.get_color(), capsize=3,
                                  label=f"e0 = {e0:g}, limit dx -> 0" if k == 0 else None)
+        elif "runout_expected_error" in ds:  # one spacing: the converged values the convergence study implies
+            for k, what in enumerate(("runout", "height")):
+                estimate = p[f"{what}_final"] / (1.0 + p[f"{what}_expected_error"])
+                axes[k].plot(ds.aspect_ratio, estimate, "s:", mfc="none", color=line.get_color(),
+                             label=f"e0 = {e0:g}, converged (estimate)" if k == 0 else None)
     axes[0].plot(a_fine, [lube_runout(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[1].plot(a_fine, [lube_height(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[0].set(xlabel="aspect ratio a", ylabel="(d - di)/di", title="(a) final runout")

@@ -39,8 +39,9 @@ def deviation_table(full) -> pd.DataFrame:
     """Per grid point: the final runout and height (on a spacing ladder, of the finest rung)
     against Lube's laws; on a ladder also the limits at zero spacing, their deviation from Lube
     and that deviation's numerical error (the limit's error bar over Lube's value), with the
-    convergence flag. A single-spacing study's deviation carries no numerical error here: see
-    docs/validation.md for the error expected at each spacing."""
+    convergence flag. A single-spacing study of the column template carries the error expected
+    at its spacing from the project's convergence study (sphsand.accuracy) and the converged
+    value it implies, both estimates."""
     from .study import finest
 
     ds = finest(full)
@@ -60,6 +61,11 @@ def deviation_table(full) -> pd.DataFrame:
                         f"{what}_order": float(q.convergence_order.sel(quantity=what)),
                         f"{what}_flag": FLAGS[int(q.convergence_flag.sel(quantity=what))],
                     })
+            for what in ("runout", "height"):
+                if f"{what}_expected_error" in p and "runout_limit" not in full:
+                    expected = float(p[f"{what}_expected_error"])
+                    extra[f"{what}_expected_error"] = expected  # signed: (value - converged) / converged
+                    extra[f"{what}_converged_estimate"] = (r if what == "runout" else h) / (1.0 + expected)
             rows.append({
                 "aspect_ratio": float(a), "e0": float(e0),
                 "runout": r, "runout_lube": lube_runout(float(a)),

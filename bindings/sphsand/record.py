@@ -14,7 +14,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from . import _core, __version__
+from . import _core, __version__, accuracy
 
 SERIES_META = {
     "runout": ("1", "normalized runout (d - di)/di"),
@@ -65,6 +65,13 @@ def build(outcome) -> xr.Dataset:
             ds[f"{name}_final"] = ((), float(ds[name].values[-1]) if ds.sizes["t"] else np.nan,
                                    {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
     ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
+    expected = accuracy.for_scene(scene)
+    if expected is not None and "runout_final" in ds:
+        for name in ("runout", "height"):
+            ds[f"{name}_expected_error"] = ((), expected[name], {
+                "units": "1", "long_name": f"expected relative error of {name}_final at this spacing (an estimate)",
+                "comment": f"from the convergence study of sphsand (docs/validation.md), {expected['basis']}; "
+                           + ("outside the study's range: its nearest edge" if expected["outside"] else "interpolated")})
     if outcome.snapshots:
         dim = scene.dimension
         ds = ds.assign_coords(

@@ -339,7 +339,8 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     t = np.linspace(0.0, float(study["t_max"]), int(study["t_samples"]))
     shape = (len(v_vals), len(a_vals), len(e_vals))
     series = {k: np.full(shape + (t.size,), np.nan) for k in ("runout", "height", "kinetic_energy")}
-    finals = {k: np.full(shape, np.nan) for k in ("runout_final", "height_final")}
+    finals = {k: np.full(shape, np.nan) for k in ("runout_final", "height_final", "runout_expected_error",
+                                                   "height_expected_error")}
     meta_f = {k: np.full(shape, np.nan) for k in ("spacing", "wall_time", "tc")}
     meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed", "dimension")}
     reason = np.full(shape, "missing", dtype=object)
@@ -359,6 +360,9 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         if not failed:
             finals["runout_final"][key] = float(run["runout_final"])
             finals["height_final"][key] = float(run["height_final"])
+            for name in ("runout_expected_error", "height_expected_error"):
+                if name in run:
+                    finals[name][key] = float(run[name])
         scene = json.loads(ds.attrs["scene"])
         meta_f["spacing"][key] = scene["spacing"]
         meta_f["wall_time"][key] = float(ds.attrs["wall_time"])
@@ -388,6 +392,12 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     out_ds["kinetic_energy"] = (dims3, series["kinetic_energy"], {"units": "J", "long_name": "kinetic energy (per metre in 2D)"})
     out_ds["runout_final"] = (dims2, finals["runout_final"], {"units": "1", "long_name": "final normalized runout"})
     out_ds["height_final"] = (dims2, finals["height_final"], {"units": "1", "long_name": "final normalized deposit height"})
+    for what in ("runout", "height"):
+        if np.isfinite(finals[f"{what}_expected_error"]).any():
+            out_ds[f"{what}_expected_error"] = (dims2, finals[f"{what}_expected_error"], {
+                "units": "1", "long_name": f"expected relative error of {what}_final at its spacing (an estimate)",
+                "comment": "(value - converged) / converged from the convergence study of sphsand, interpolated in a "
+                           "and di/dx (docs/validation.md); NaN where the study says nothing"})
     out_ds["runout_lube"] = ("aspect_ratio", [lube_runout(a) for a in a_vals],
                              {"units": "1", "long_name": "Lube et al. (2005) runout: 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8)"})
     out_ds["height_lube"] = ("aspect_ratio", [lube_height(a) for a in a_vals],

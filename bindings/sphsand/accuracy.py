@@ -1,0 +1,156 @@
+"""The numerical error a single run can expect at its spacing, from the project's own
+convergence study (docs/validation.md, *Convergence*; the table is data/expected_error.yaml).
+
+The study ran the column template at a = 0.5, 1.5 and 7, e0 = 0.95, with the default numerics
+on the paper's fixed base, from 12.5 mm down to 2 mm (1.25 mm at a = 1.5). For each rung it
+gives the signed relative difference (value - reference) / reference of the final runout and
+height, where the reference is the ladder's limit at zero spacing when the ladder is in its
+asymptotic range, and the finest run otherwise (then the error is a lower bound: the finest run
+is not converged either). A run in between is interpolated bilinearly in log a and log(di/dx),
+and one outside the study's range takes its nearest edge, marked as such. This is an estimate
+for the template column: a channel, a custom scene, another model or other numerics get none.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from importlib import resources
+
+import numpy as np
+
+from .config import yaml_load
+
+
+@functools.cache
+def table() -> dict:
+    text = resources.files("sphsand").joinpath("data/expected_error.yaml").read_text()
+    data = yaml_load(text)
+    for key in ("runout", "height"):
+        data[key] = np.array(data[key], dtype=float)
+    return data
+
+
+def _bracket(values: list, x: float) -> tuple[int, int, float, bool]:
+    """Indices and weight of x between the sorted values (in log), and whether x lay outside."""
+    logs = np.log(np.asarray(values, dtype=float))
+    lx = math.log(x)
+    if lx <= logs[0] or lx >= logs[-1]:
+        k = 0 if lx <= logs[0] else len(logs) - 1
+        return k, k, 0.0, not math.isclose(lx, logs[k], abs_tol=1e-9)
+    hi = int(np.searchsorted(logs, lx))
+    return hi - 1, hi, (lx - logs[hi - 1]) / (logs[hi] - logs[hi - 1]), False
+
+
+def expected_error(aspect_ratio: float, particles_across: float) -> dict:
+    """{runout, height: signed relative error; outside: bool; basis: str} for a column of
+    aspect ratio a with di/dx = particles_across particles across its base."""
+    data = table()
+    i0, i1, wa, out_a = _bracket(data["aspect_ratio"], aspect_ratio)
+    j0, j1, wr, out_r = _bracket(data["particles_across"], particles_across)
+    result = {"outside": out_a or out_r, "basis": data["basis"]}
+    for key in ("runout", "height"):
+        grid = data[key]
+        low = (1 - wr) * grid[i0, j0] + wr * grid[i0, j1]
+        high = (1 - wr) * grid[i1, j0] + wr * grid[i1, j1]
+        result[key] = float((1 - wa) * low + wa * high)
+    return result
+
+
+def for_scene(scene) -> dict | None:
+    """The expected error of a resolved scene, or None where the study says nothing (not the
+    column template with SIMSAND on its default base and numerics)."""
+    from .config import fill_defaults
+
+    config = scene.config
+    if config.get("scene") != "column" or config["material"]["model"] != "simsand" or int(config["dimension"]) != 2:
+        return None
+    if config["column"].get("base", {}).get("condition", "no_slip") != "no_slip":
+        return None
+    defaults = fill_defaults({})["numerics"]
+    physics = ("kernel", "h_over_dx", "cfl", "viscosity_alpha", "viscosity_beta", "artificial_stress",
+               "gradient_correction", "correction_floor", "damping")
+    if any(config["numerics"].get(k) != defaults[k] for k in physics):
+        return None
+    col = config["column"]
+    return expected_error(float(col["aspect_ratio"]), float(col["base_length"]) / float(config["spacing"]))
+
+
+def build_table(finals: dict, base_length: float = 0.1) -> dict:
+    """{a: {spacing: (runout, height)}} of a convergence study -> the table's data: the signed
+    relative error of each rung against the reference (the Richardson limit of the finest three
+    rungs when they are in the asymptotic range, the finest run otherwise), on the rungs common
+    to every aspect ratio."""
+    from .richardson import extrapolate
+
+    common = sorted(set.intersection(*(set(rungs) for rungs in finals.values())), reverse=True)
+    out = {"aspect_ratio": sorted(finals), "particles_across": [round(base_length / dx, 6) for dx in common],
+           "runout": [], "height": [], "reference": {}}
+    for a in out["aspect_ratio"]:
+        rungs = sorted(finals[a], reverse=True)
+        dx = np.array(rungs)
+        reference = {}
+        for k, key in enumerate(("runout", "height")):
+            values = np.array([finals[a][d][k] for d in rungs])
+            est = extrapolate(dx[-3:], values[-3:]) if len(rungs) >= 3 else None
+            asymptotic = est is not None and est.flag == 0
+            ref = est.limit if asymptotic else values[-1]
+            reference[key] = {"value": round(float(ref), 4),
+                              "kind": "limit" if asymptotic else f"finest run ({rungs[-1] * 1000:g} mm)"}
+            out[key].append([round(float(finals[a][d][k] / ref - 1.0), 4) for d in common])
+        out["reference"][a] = reference
+    return out
+
+
+def finals_of_study(ds) -> dict:
+    """{a: {spacing: (runout, height)}} from a convergence study's collapse.nc: its
+    spacing-only variants at e0 = 0.95 that came to rest."""
+    out: dict = {}
+    for v in ds.variant.values:
+        for a in ds.aspect_ratio.values:
+            p = ds.sel(variant=v, aspect_ratio=a, e0=0.95)
+            name = str(v)
+            if str(p.stop_reason.values) == "rest" and name.startswith("dx") and name[2:].replace(".", "").isdigit():
+                out.setdefault(float(a), {})[float(p.spacing)] = (float(p.runout_final), float(p.height_final))
+    return out
+
+
+def write_table(data: dict, path, source: str) -> None:
+    import yaml
+
+    header = ("# The error of a single run's final runout and height at its resolution (particles across\n"
+              "# the base, di/dx), signed (value - reference) / reference, from the convergence study of\n"
+              "# sphsand: the column template, e0 = 0.95, default numerics, the paper's fixed base.\n"
+              f"# Written by sphsand.accuracy from {source}; docs/validation.md shows it as a table.\n")
+    body = {"basis": data["basis"], "aspect_ratio": data["aspect_ratio"], "particles_across": data["particles_across"],
+            "runout": data["runout"], "height": data["height"], "reference": data["reference"]}
+    with open(path, "w") as f:
+        f.write(header + yaml.safe_dump(body, sort_keys=False, default_flow_style=None, width=100))
+
+
+def main(argv=None) -> int:
+    """`python -m sphsand.accuracy results/convergence/collapse.nc`: rewrites the package's
+    table of expected errors from a run of studies/convergence.yaml."""
+    import argparse
+
+    import xarray as xr
+
+    ap = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
+    ap.add_argument("collapse")
+    args = ap.parse_args(argv)
+    with xr.open_dataset(args.collapse) as ds:
+        data = build_table(finals_of_study(ds))
+    data["basis"] = basis(data)
+    target = resources.files("sphsand").joinpath("data/expected_error.yaml")
+    write_table(data, str(target), args.collapse)
+    print(f"wrote {target}")
+    return 0
+
+
+def basis(data: dict) -> str:
+    kinds = sorted({r["kind"] for ref in data["reference"].values() for r in ref.values()})
+    return "relative to " + " or ".join(kinds) + " of each aspect ratio"
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
