@@ -24,7 +24,7 @@ import numpy as np
 
 from sphsand import _core, io, record, resolve, runner
 
-LEDGER = ("work_internal", "work_viscous", "work_friction", "work_wall", "work_contact")
+LEDGER = tuple(f"work_{name}" for name in _core.ledger_terms)  # the engine's list
 
 
 def column(a: float, spacing: float, thickness: float | None) -> dict:

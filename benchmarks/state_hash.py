@@ -46,7 +46,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     hashes = {t: state_hash(args.particles, args.steps, t) for t in args.threads}
     for t, h in hashes.items():
-        print(f"engine {_core.engine_identity}, {args.particles} particles, {args.steps} steps, {t} thread(s): {h}")
+        print(f"engine {getattr(_core, 'engine_identity', _core.git_revision)}, {args.particles} particles, {args.steps} steps, {t} thread(s): {h}")
     same = len(set(hashes.values())) == 1
     print("the same on every thread count" if same else "DIFFERENT between thread counts")
     return 0 if same else 1

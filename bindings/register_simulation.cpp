@@ -12,13 +12,22 @@ namespace sphsand::bind {
 
 namespace {
 
-/// The energy ledger's terms and the step's phases by the names Python sees (one list each, for
-/// both directions of the conversion).
-constexpr std::pair<const char*, Real EnergyLedger::*> kLedgerTerms[] = {
-    {"internal", &EnergyLedger::internal}, {"stress", &EnergyLedger::stress},
-    {"viscous", &EnergyLedger::viscous},   {"friction", &EnergyLedger::friction},
-    {"damping", &EnergyLedger::damping},   {"wall", &EnergyLedger::wall},
-    {"contact", &EnergyLedger::contact}};
+/// The energy ledger's terms by the names Python sees (the record's `work_<name>`), with what
+/// each one books: one list for both directions of the conversion and for `_core.ledger_terms`.
+struct LedgerTerm {
+  const char* name;
+  Real EnergyLedger::*member;
+  const char* description;
+};
+constexpr LedgerTerm kLedgerTerms[] = {
+    {"internal", &EnergyLedger::internal, "integral of the stress power sum V sigma:D (stored + plastic)"},
+    {"stress", &EnergyLedger::stress, "work done against the material stress forces (momentum side)"},
+    {"viscous", &EnergyLedger::viscous, "energy dissipated by artificial viscosity"},
+    {"friction", &EnergyLedger::friction, "energy dissipated by sliding wall friction"},
+    {"damping", &EnergyLedger::damping, "energy removed by viscous damping"},
+    {"wall", &EnergyLedger::wall, "work done on the material by the walls (pressure and sticking friction)"},
+    {"contact", &EnergyLedger::contact, "kinetic energy removed by the rigid wall-contact backstop"}};
+/// The step's phases by the names Python sees.
 constexpr std::pair<const char*, double PhaseTimes::*> kPhases[] = {
     {"neighbours", &PhaseTimes::neighbours},
     {"neighbour_rebuild", &PhaseTimes::neighbour_rebuild},
@@ -40,26 +49,32 @@ py::array view(M& m, std::ptrdiff_t rows, py::handle owner) {
   }
 }
 
+/// The evolving material fields by the names Python sees: one list for the live views, the
+/// checkpoint's restore and `_core.particle_fields`.
+template <int D, class F>
+void for_each_field(F&& f) {
+  f("position", &Particles<D>::position);
+  f("velocity", &Particles<D>::velocity);
+  f("acceleration", &Particles<D>::acceleration);
+  f("stress", &Particles<D>::stress);
+  f("density", &Particles<D>::density);
+  f("mass", &Particles<D>::mass);
+  f("state", &Particles<D>::state);
+  f("wave_speed", &Particles<D>::wave_speed);
+  f("id", &Particles<D>::id);
+}
+
 /// Live NumPy views of the material rows of each particle field (current storage order; `id`
 /// maps rows to original particles), kept alive by the simulation object.
 template <int D, class Cls>
 void def_views(Cls& cls) {
   using Sim = Simulation<D>;
-  auto add = [&cls](const char* name, auto member) {
+  for_each_field<D>([&cls](const char* name, auto member) {
     cls.def_property_readonly(name, [member](py::object self) {
       auto& p = self.cast<Sim&>().particles();
       return view(p.*member, p.n_soil, self);
     });
-  };
-  add("position", &Particles<D>::position);
-  add("velocity", &Particles<D>::velocity);
-  add("acceleration", &Particles<D>::acceleration);
-  add("stress", &Particles<D>::stress);
-  add("density", &Particles<D>::density);
-  add("mass", &Particles<D>::mass);
-  add("state", &Particles<D>::state);
-  add("wave_speed", &Particles<D>::wave_speed);
-  add("id", &Particles<D>::id);
+  });
 }
 
 template <int D>
@@ -109,12 +124,12 @@ void register_dim(py::module_& m, const char* name) {
       .def("potential_energy", &Sim::potential_energy)
       .def("ledger", [](const Sim& s) {
         py::dict d;
-        for (const auto& [name, member] : kLedgerTerms) d[name] = s.ledger().*member;
+        for (const auto& term : kLedgerTerms) d[term.name] = s.ledger().*term.member;
         return d;
       })
       .def("set_ledger", [](Sim& s, const py::dict& d) {
         EnergyLedger l;
-        for (const auto& [name, member] : kLedgerTerms) l.*member = num(d, name);
+        for (const auto& term : kLedgerTerms) l.*term.member = num(d, term.name);
         s.set_ledger(l);
       })
       .def("clock", [](const Sim& s) {
@@ -155,15 +170,7 @@ void register_dim(py::module_& m, const char* name) {
           if (a.size() != p.n_soil * cols) throw py::value_error(std::string("checkpoint field ") + key + " has the wrong size");
           std::copy(a.data(), a.data() + a.size(), block.data());
         };
-        put(p.position, "position");
-        put(p.velocity, "velocity");
-        put(p.acceleration, "acceleration");
-        put(p.stress, "stress");
-        put(p.density, "density");
-        put(p.mass, "mass");
-        put(p.state, "state");
-        put(p.wave_speed, "wave_speed");
-        put(p.id, "id");
+        for_each_field<D>([&](const char* name, auto member) { put(p.*member, name); });
         auto walls = need(d, "wall_position").cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
         const std::ptrdiff_t nw = p.n_total - p.n_soil;
         if (walls.size() != nw * D) throw py::value_error("checkpoint wall_position has the wrong size");
@@ -178,6 +185,12 @@ void register_simulation(py::module_& m) {
   py::register_exception<GuardError>(m, "GuardError", PyExc_RuntimeError);
   register_dim<2>(m, "Simulation2D");
   register_dim<3>(m, "Simulation3D");
+  py::list names;
+  for_each_field<2>([&names](const char* name, auto) { names.append(name); });
+  m.attr("particle_fields") = py::tuple(names);
+  py::dict terms;
+  for (const auto& term : kLedgerTerms) terms[term.name] = term.description;
+  m.attr("ledger_terms") = terms;
 }
 
 }  // namespace sphsand::bind

@@ -31,8 +31,7 @@ from .io import atomic_target
 log = logging.getLogger("sphsand")
 
 FORMAT = 1
-ENGINE_FIELDS = ("position", "velocity", "acceleration", "stress", "density", "mass", "state",
-                 "wave_speed", "id")
+ENGINE_FIELDS = tuple(_core.particle_fields)
 
 
 # settings of how a run executes, not of what it computes: a checkpoint resumes across them

@@ -23,13 +23,7 @@ SERIES_META = {
     "top": ("m", "deposit height h above the base"),
     "kinetic_energy": ("J", "kinetic energy of the material (per metre of thickness in 2D)"),
     "potential_energy": ("J", "gravitational potential energy -sum m g.x"),
-    "work_internal": ("J", "integral of the stress power sum V sigma:D (stored + plastic)"),
-    "work_stress": ("J", "work done against the material stress forces (momentum side)"),
-    "work_viscous": ("J", "energy dissipated by artificial viscosity"),
-    "work_friction": ("J", "energy dissipated by wall friction"),
-    "work_damping": ("J", "energy removed by viscous damping"),
-    "work_wall": ("J", "work done on the material by wall pressure forces"),
-    "work_contact": ("J", "kinetic energy removed by the rigid wall-contact constraint"),
+    **{f"work_{name}": ("J", description) for name, description in _core.ledger_terms.items()},
 }
 
 SNAPSHOT_META = {

@@ -144,25 +144,33 @@ def _walls(config: dict, dim: int) -> list[dict]:
 
 
 def _refuse_ignored(raw: dict) -> None:
-    """Keys that would change nothing in the scene as written are refused, not ignored."""
+    """Keys set away from their default where they would change nothing are refused, not ignored."""
+    from .config import scene_schema
+
+    defs = scene_schema()["$defs"]
     numerics = raw.get("numerics", {})
     pairs = [("artificial_stress_epsilon", "artificial_stress", False), ("artificial_stress_exponent", "artificial_stress", False),
              ("correction_floor", "gradient_correction", True)]
     for key, switch, default in pairs:
-        if key in numerics and not numerics.get(switch, default):
+        if key in numerics and numerics[key] != defs["numerics"]["properties"][key]["default"] \
+                and not numerics.get(switch, default):
             raise ConfigError(f"scene: numerics.{key} = {numerics[key]} is given with numerics.{switch} = false (it "
                               f"would be ignored); allowed: {key} with {switch}: true")
     for k, wall in enumerate(raw.get("walls", [])):
-        if "friction" in wall and wall.get("condition", "coulomb") != "coulomb":
+        if wall.get("friction", defs["wall"]["properties"]["friction"]["default"]) != \
+                defs["wall"]["properties"]["friction"]["default"] and wall.get("condition", "coulomb") != "coulomb":
             raise ConfigError(f"scene: walls[{k}].friction = {wall['friction']} with condition = {wall['condition']!r} "
                               "(no friction law on that wall: it would be ignored); allowed: friction with condition "
                               "'coulomb'")
     material = raw.get("material", {})
-    if "specific_gravity" in material and (material.get("model") != "simsand" or "density" in material):
+    gravity_default = defs["material"]["properties"]["specific_gravity"]["default"]
+    if material.get("specific_gravity", gravity_default) != gravity_default and (
+            material.get("model") != "simsand" or "density" in material):
         raise ConfigError(f"scene: material.specific_gravity = {material['specific_gravity']} would be ignored (it sets "
                           "the density of a simsand material from e0 when material.density is not given); allowed: "
                           "one of density and specific_gravity, specific_gravity with model 'simsand'")
-    if "slab_thickness" in raw.get("column", {}) and int(raw.get("dimension", 2)) != 3:
+    thickness = raw.get("column", {}).get("slab_thickness", defs["column"]["properties"]["slab_thickness"]["default"])
+    if thickness != defs["column"]["properties"]["slab_thickness"]["default"] and int(raw.get("dimension", 2)) != 3:
         raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
                           "ignored); allowed: slab_thickness with dimension: 3")
 
@@ -280,6 +288,7 @@ def resolve(source) -> ResolvedScene:
         engine["stresses"] = np.ascontiguousarray(extras.pop("stresses"))
     resolved = copy.deepcopy(config)
     resolved["material"] = {**config["material"], "density": material["density"], "parameters": material["parameters"]}
+    resolved["material"].pop("specific_gravity", None)  # the density it gave is recorded
     resolved["gravity"] = gravity
     if config.get("scene", "custom") != "custom":
         # the template rebuilds these from the scene: keep the record's scene re-runnable

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import _core
 from . import checkpoint as checkpoint_mod
 from . import probes as probes_mod
 from .simulation import Simulation
@@ -76,7 +77,7 @@ def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
     sim.engine.set_damping(float(sim.scene.config["numerics"]["damping"]))
     sim.engine.zero_velocities()
     sim.engine.set_clock(0.0, sim.dt, 0.0, sim.steps)
-    sim.engine.set_ledger({k: 0.0 for k in ("internal", "stress", "viscous", "friction", "damping", "wall", "contact")})
+    sim.engine.set_ledger({k: 0.0 for k in _core.ledger_terms})
     return {"converged": converged, "duration": elapsed, "kinetic_energy": ke, "damping": damping,
             "tolerance": tol, "steps": sim.steps}
 

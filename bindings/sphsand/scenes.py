@@ -49,8 +49,9 @@ def k0_default(config: dict) -> float:
 
 
 def _wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw):
-    w = {"name": name, "normal": normal, "span": [a, b], "condition": condition, "friction": friction,
-         "role": role, **kw}
+    w = {"name": name, "normal": normal, "span": [a, b], "condition": condition, "role": role, **kw}
+    if condition == "coulomb":  # a friction is meaningful for a Coulomb wall only
+        w["friction"] = friction
     return fill_defaults(w, scene_schema(), scene_schema()["$defs"]["wall"])
 
 
@@ -271,6 +272,8 @@ def as_custom(raw: dict) -> dict:
     expanded, extras = expand(load(raw), raw)
     geo = extras["geometry"]
     custom = {k: v for k, v in expanded.items() if k not in ("column", "channel", "scene")}
+    custom["walls"] = [{k: v for k, v in w.items() if k != "friction" or w["condition"] == "coulomb"}
+                       for w in expanded["walls"]]
     custom["scene"] = "custom"
     custom["geostatic_stress"] = {"surface": geo["base_z"] + geo["hi"], "k0": k0_default(expanded)}
     custom["probe"] = {"origin": [geo["back_x"]] + [0.0] * (int(expanded["dimension"]) - 2) + [geo["base_z"]],

@@ -17,7 +17,7 @@ from . import _core
 from .config import ConfigError
 from .resolve import ResolvedScene, resolve
 
-VIEWS = ("position", "velocity", "acceleration", "stress", "density", "mass", "state", "wave_speed", "id")
+VIEWS = tuple(_core.particle_fields)  # the engine's list of its material fields
 
 
 class Simulation:
