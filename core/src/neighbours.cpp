@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "sphsand/parallel.hpp"
@@ -120,7 +123,15 @@ void CellGrid<D>::find_candidates(const RowBlock<D>& position, const std::vector
     });
     offset[i + 1] = count;
   });
-  for (std::ptrdiff_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  // the offsets are 32-bit (the pair lists' footprint): a total beyond 2^31 - 1 is refused, not wrapped
+  std::int64_t total = 0;
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    total += offset[i + 1];
+    if (total > std::numeric_limits<std::int32_t>::max())
+      throw std::length_error("neighbour candidates: more than 2^31 - 1 pairs among " + std::to_string(n) +
+                              " particles; allowed: fewer particles (a coarser spacing) or a smaller h_over_dx");
+    offset[i + 1] = static_cast<std::int32_t>(total);
+  }
   j.resize(offset[n]);
   for_each_particle(0, n, [&](std::ptrdiff_t i) {
     if (!active[i]) return;

@@ -1,7 +1,7 @@
-// Stress invariants and Voigt <-> matrix helpers (free functions, tested in tests/test_tensor.py).
-// Works on any symmetric tensor in the Voigt order of types.hpp. The invariants here are sign
-// neutral: p = tr(sigma)/3 is the engine's mean stress (tension positive); models that need
-// p' = -p convert themselves.
+// Voigt <-> matrix helpers, the mean, deviator and contraction, and the Jaumann rotation (free
+// functions). Works on any symmetric tensor in the Voigt order of types.hpp; sign neutral:
+// p = tr(sigma)/3 is the engine's mean stress (tension positive); models that need p' = -p
+// convert themselves.
 #pragma once
 
 #include <cmath>
@@ -45,27 +45,6 @@ inline Voigt6 deviator(const Voigt6& v) {
 /// Double contraction a:b of two symmetric tensors in Voigt storage (tensor components).
 inline Real contract(const Voigt6& a, const Voigt6& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + 2.0 * (a[3] * b[3] + a[4] * b[4] + a[5] * b[5]);
-}
-
-/// J2 = s:s/2 of the deviator of v.
-inline Real j2(const Voigt6& v) {
-  const Voigt6 s = deviator(v);
-  return 0.5 * contract(s, s);
-}
-
-/// J3 = det(s) of the deviator of v.
-inline Real j3(const Voigt6& v) { return to_matrix(deviator(v)).determinant(); }
-
-/// von Mises equivalent q = sqrt(3 J2).
-inline Real von_mises(const Voigt6& v) { return std::sqrt(3.0 * j2(v)); }
-
-/// Lode quantity S3 = (3 sqrt(3)/2) J3 / J2^(3/2), clamped to [-1, 1]; 0 for a hydrostatic state.
-/// For a tensor with compression positive, triaxial compression gives +1.
-inline Real lode_s3(const Voigt6& v) {
-  const Real J2 = j2(v);
-  if (J2 <= 1e-300) return 0.0;
-  const Real s3 = 1.5 * std::sqrt(3.0) * j3(v) / std::pow(J2, 1.5);
-  return s3 > 1.0 ? 1.0 : (s3 < -1.0 ? -1.0 : s3);
 }
 
 /// Jaumann co-rotational increment: sigma + dt (W sigma - sigma W), W the spin tensor.
