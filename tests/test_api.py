@@ -177,3 +177,11 @@ def test_the_engine_stub_is_current():
         sys.path.pop(0)
     assert make_stub.STUB.read_text() == make_stub.render(), "stale: run python bindings/make_stub.py"
     assert (root / "bindings" / "sphsand" / "py.typed").is_file()
+
+
+def test_run_with_progress_true_draws_a_bar(capsys):
+    scene = {"scene": "column", "spacing": 0.025, "column": {"aspect_ratio": 1.0},
+             "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}},
+             "run": {"t_end": 0.02, "output_interval": 0.01, "geostatic": {"max_time": 0.2}}}
+    ds = run(scene, progress=True)
+    assert ds.attrs["stop_reason"] == "t_end" and "collapse" in capsys.readouterr().err

@@ -21,18 +21,16 @@ from .simulation import Simulation  # noqa: E402
 def run(scene, out=None, progress=None, threads=None, checkpoint=None):
     """Runs a scene to rest or t_end; returns the record (xarray Dataset), written atomically to
     `out` (NetCDF) when given. With `checkpoint` (a path) the run is checkpointed and resumed
-    from a matching checkpoint (see :mod:`sphsand.checkpoint`), which is removed at the end."""
-    from pathlib import Path
+    from a matching checkpoint (see :mod:`sphsand.checkpoint`), which is removed at the end.
+    `progress`: a callback (:mod:`sphsand.progress`), or True for a progress bar (tqdm)."""
+    from . import progress as progress_mod, runner
+    from .resolve import ResolvedScene
 
-    from . import io, record, runner
-
-    outcome = runner.run(scene, progress=progress, threads=threads, checkpoint=checkpoint)
-    ds = record.build(outcome)
-    if out is not None:
-        io.write_netcdf(ds, out)
-    if checkpoint is not None:
-        Path(checkpoint).unlink(missing_ok=True)
-    return ds
+    if progress is True:
+        scene = scene if isinstance(scene, ResolvedScene) else resolve(scene)
+        with progress_mod.Bar(scene) as bar:
+            return run(scene, out, bar, threads, checkpoint)
+    return runner.run_and_record(scene, out, progress=progress, threads=threads, checkpoint=checkpoint)[1]
 
 
 __all__ = ["ConfigError", "Simulation", "load", "resolve", "run", "__version__"]

@@ -184,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING if getattr(args, "quiet", False) else logging.INFO,
                         format="%(asctime)s %(levelname)s %(message)s", stream=sys.stderr)
 
-    from . import ConfigError, io, record, resolve, runner
+    from . import ConfigError, resolve, runner
 
     if args.command == "status":
         return _status(args.study, args.results)
@@ -211,17 +211,15 @@ def main(argv: list[str] | None = None) -> int:
     checkpoint = None if args.no_checkpoint else (args.checkpoint or f"{args.out}.checkpoint.npz")
     runner.terminate_on_sigterm()
     try:
-        outcome = runner.run(scene, progress=runner.log_progress(5.0, scene=scene), threads=args.threads, checkpoint=checkpoint,
-                             checkpoint_interval=args.checkpoint_interval)
+        outcome, _ = runner.run_and_record(scene, args.out, progress=runner.log_progress(5.0, scene=scene),
+                                           threads=args.threads, checkpoint=checkpoint,
+                                           checkpoint_interval=args.checkpoint_interval)
     except runner.Terminated as exc:
         print(f"sphsand: {exc}; run again to resume from {checkpoint}", file=sys.stderr)
         return 143
     except ConfigError as exc:  # found when the engine is built (e.g. a fixed time step above the stable one)
         print(f"sphsand: invalid scene: {exc}", file=sys.stderr)
         return 2
-    io.write_netcdf(record.build(outcome), args.out)
-    if checkpoint:
-        Path(checkpoint).unlink(missing_ok=True)
     logging.getLogger("sphsand").info(
         "%s: %s after %d steps, %.1f s wall", args.out, outcome.stop_reason, outcome.sim.steps, outcome.wall_time)
     if outcome.failed:

@@ -214,3 +214,27 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     return RunOutcome(sim=sim, series=series, snapshots=snapshots, stop_reason=stop_reason,
                       wall_time=earlier_wall_time + wallclock.perf_counter() - start,
                       geostatic=state["geostatic"], failed=failed, error=error, resumed=resumed)
+
+
+def run_and_record(scene, out=None, progress=None, threads: int | None = None, checkpoint=None,
+                   checkpoint_interval: float | None = None, decorate=None):
+    """The one sequence from a scene to its record: run (resuming from a matching `checkpoint`),
+    build the record, let `decorate(ds)` return it with what the caller adds (a study's grid
+    coordinates), write it atomically to `out` when given, then remove the checkpoint.
+    Returns (outcome, record). A guard's failure is in the record; nothing else is written
+    when the run raises (a terminated run keeps its checkpoint)."""
+    from . import io, record
+
+    outcome = run(scene, progress=progress, threads=threads, checkpoint=checkpoint,
+                  checkpoint_interval=checkpoint_interval)
+    ds = record.build(outcome)
+    if decorate is not None:
+        ds = decorate(ds)
+    if out is not None:
+        io.write_netcdf(ds, out)
+    if checkpoint is not None:
+        from pathlib import Path
+
+        Path(checkpoint).unlink(missing_ok=True)
+    return outcome, ds
+

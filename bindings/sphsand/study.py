@@ -19,7 +19,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, checkpoint, io, record, richardson, runner
+from . import _core, __version__, checkpoint, io, richardson, runner
 from .config import ConfigError, fill_defaults, read_yaml, validate
 from .resolve import resolve
 from .lube import lube_height, lube_runout
@@ -253,17 +253,16 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     checkpoint is removed once the record is written."""
     scene = resolve(grid_scene(study, a, e0, variant))
     label = f"a = {a:g}, e0 = {e0:g}" + (f", {variant}" if variant else "")
-    outcome = runner.run(scene, threads=threads or study["threads"], checkpoint=checkpoint,
-                         progress=runner.log_progress(60.0, label, scene))
-    ds = record.build(outcome)
-    ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
-    if variant is not None:
-        ds = ds.expand_dims(variant=[variant])
-    ds.attrs["grid_point"] = point_label(a, e0, variant)
-    io.write_netcdf(ds, out)
-    if checkpoint:
-        Path(checkpoint).unlink(missing_ok=True)
-    return ds
+
+    def on_the_grid(ds: xr.Dataset) -> xr.Dataset:
+        ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
+        if variant is not None:
+            ds = ds.expand_dims(variant=[variant])
+        ds.attrs["grid_point"] = point_label(a, e0, variant)
+        return ds
+
+    return runner.run_and_record(scene, out, progress=runner.log_progress(60.0, label, scene),
+                                 threads=threads or study["threads"], checkpoint=checkpoint, decorate=on_the_grid)[1]
 
 
 def point_paths(results: str | Path, label: str) -> dict[str, str]:
