@@ -61,7 +61,6 @@ def test_flags_are_documented_in_order():
 def ladder_result(tmp_path_factory):  # the workflow tier's part of this module
     tmp = tmp_path_factory.mktemp("ladder")
     name = "pytest_ladder"
-    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
     study = {"name": name, "threads": 1, "t_max": 4.0, "t_samples": 41,
              "scene": {"scene": "column", "material": {"model": "simsand", "set": "toyoura"},
                        "run": {"t_end": 0.3, "output_interval": 0.02, "geostatic": {"max_time": 0.2}}},
@@ -69,11 +68,10 @@ def ladder_result(tmp_path_factory):  # the workflow tier's part of this module
              "resolution": {"ladder": [0.0125, 0.025, 0.02]}}
     path = tmp / f"{name}.yaml"
     path.write_text(yaml.safe_dump(study))
-    r = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", str(path)],
-                       cwd=ROOT, capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "--directory", str(tmp),
+                        "--cores", "2", "--configfile", str(path)], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    yield ROOT / "results" / name, r.stdout + r.stderr
-    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    yield tmp / "results" / name, r.stdout + r.stderr
 
 
 @pytest.mark.workflow

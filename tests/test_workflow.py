@@ -18,8 +18,11 @@ SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 TINY = yaml.safe_load((ROOT / "tests/data/tiny_study.yaml").read_text())
 
 
-def snakemake(*args, cwd=ROOT, check=True, env=None):
-    r = subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, env=env)
+def snakemake(*args, workdir=None, check=True, env=None):
+    """Snakemake on the repository's Snakefile; with `workdir`, every output goes under it
+    (results/<study>/...), not into the repository."""
+    where = ["-s", str(ROOT / "Snakefile"), "--directory", str(workdir)] if workdir else []
+    r = subprocess.run([*SNAKEMAKE, *where, *args], cwd=ROOT, capture_output=True, text=True, env=env)
     if check:
         assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return r
@@ -42,13 +45,12 @@ def study_file(tmp_path, name, **changes):
 def tiny_result(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("study")
     name = "pytest_tiny"
-    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
     path = study_file(tmp, name)
     # a progress line every 0.2 s of wall time (a job's default is every minute)
-    snakemake("--cores", "2", "--configfile", str(path), env={**os.environ, "SPHSAND_PROGRESS_SECONDS": "0.2"})
-    snakemake("--cores", "1", "--configfile", str(path), "--report", f"results/{name}/report.html")
-    yield ROOT / "results" / name
-    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    snakemake("--cores", "2", "--configfile", str(path), workdir=tmp,
+              env={**os.environ, "SPHSAND_PROGRESS_SECONDS": "0.2"})
+    snakemake("--cores", "1", "--configfile", str(path), "--report", f"results/{name}/report.html", workdir=tmp)
+    yield tmp / "results" / name
 
 
 def test_tiny_study_end_to_end(tiny_result):
@@ -113,20 +115,19 @@ def test_failed_run_is_reported_with_its_grid_point(tmp_path):
     particle), the combine step lists each grid point with its reason, and the workflow
     finishes."""
     name = "pytest_fail"
-    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
     scene = {**TINY["scene"], "column": {"aspect_ratio": 1.0, "runout_room": 0.3}}
     path = study_file(tmp_path, name, scene=scene, grid={"aspect_ratio": [1.0], "e0": [0.75, 1.05]})
-    r = snakemake("results/pytest_fail/collapse.nc", "--cores", "2", "--configfile", str(path))
-    try:
-        with xr.open_dataset(ROOT / "results" / name / "collapse.nc") as ds:
-            assert set(ds.stop_reason.values.ravel()) == {"failed"}
-            assert all("left the domain" in str(e) for e in ds.error.values.ravel())
-        assert "failed grid point a = 1, e0 = 0.75" in r.stdout + (ROOT / "results" / name / "logs" / "combine.log").read_text()
-    finally:
-        shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    r = snakemake("results/pytest_fail/collapse.nc", "--cores", "2", "--configfile", str(path), workdir=tmp_path)
+    results = tmp_path / "results" / name
+    with xr.open_dataset(results / "collapse.nc") as ds:
+        assert set(ds.stop_reason.values.ravel()) == {"failed"}
+        assert all("left the domain" in str(e) for e in ds.error.values.ravel())
+    assert "failed grid point a = 1, e0 = 0.75" in r.stdout + (results / "logs" / "combine.log").read_text()
+    assert not (ROOT / "results" / name).exists()
 
 
 def test_cluster_path_with_local_submit_script(tmp_path):
+    # in the repository: the profile's submit command is a path relative to it
     name = "pytest_cluster"
     shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
     path = study_file(tmp_path, name, grid={"aspect_ratio": [0.5], "e0": [0.75, 1.05]})
@@ -234,18 +235,15 @@ def test_a_study_over_a_dotted_scene_key(tmp_path):
     """Any scene key can be a grid axis by its dotted path: the gate's lifting speed here; each
     value is a variant of collapse.nc, and each run's recorded scene carries its value."""
     name = "pytest_dotted"
-    shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
     scene = {**TINY["scene"], "run": {"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.2}},
              "column": {"gate": {"mode": "lift"}}}
     path = study_file(tmp_path, name, scene=scene,
                       grid={"aspect_ratio": [0.5], "e0": [0.95], "column.gate.speed": [0.5, 2.0]})
-    try:
-        snakemake("--cores", "2", f"results/{name}/collapse.nc", "--configfile", str(path))
-        with xr.open_dataset(ROOT / "results" / name / "collapse.nc") as ds:
-            assert list(ds.variant.values) == ["column.gate.speed-0.5", "column.gate.speed-2"]
-            assert ds.runout_final.dims == ("variant", "aspect_ratio", "e0")
-        for value, label in ((0.5, "0.5"), (2.0, "2")):
-            with xr.open_dataset(ROOT / "results" / name / "runs" / f"a0.5_e0.95_column.gate.speed-{label}.nc") as run:
-                assert json.loads(run.attrs["scene"])["column"]["gate"] == {"mode": "lift", "speed": value}
-    finally:
-        shutil.rmtree(ROOT / "results" / name, ignore_errors=True)
+    snakemake("--cores", "2", f"results/{name}/collapse.nc", "--configfile", str(path), workdir=tmp_path)
+    results = tmp_path / "results" / name
+    with xr.open_dataset(results / "collapse.nc") as ds:
+        assert list(ds.variant.values) == ["column.gate.speed-0.5", "column.gate.speed-2"]
+        assert ds.runout_final.dims == ("variant", "aspect_ratio", "e0")
+    for value, label in ((0.5, "0.5"), (2.0, "2")):
+        with xr.open_dataset(results / "runs" / f"a0.5_e0.95_column.gate.speed-{label}.nc") as run:
+            assert json.loads(run.attrs["scene"])["column"]["gate"] == {"mode": "lift", "speed": value}
