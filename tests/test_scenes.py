@@ -226,8 +226,10 @@ def test_channel_runs_to_rest_with_its_wall_moving_away():
     assert ds.sizes["snapshot"] == 3  # the two requested and the final one
 
 
-def test_3d_slab_column_runs():
-    """The paper's 3D slab between free-slip symmetry planes, smoke-sized (2 particles thick).
+def test_3d_slab_column_is_plane_strain():
+    """The paper's 3D slab between free-slip symmetry planes, smoke-sized (2 particles thick):
+    the particles stay in the slab, the energy budget closes, and the runout and height follow
+    the 2D plane-strain column.
     Its geostatic stage comes to rest in 0.35 s (0.70 s with frictionless plates, 0.97 s with
     no-slip plates): the stage's max_time is 0.5 s here, not the template's 2 s."""
     scene = column(1.0, 0.02, simsand(0.95), dimension=3,
@@ -235,5 +237,17 @@ def test_3d_slab_column_runs():
     scene["column"]["slab_thickness"] = 0.04
     out = runner.run(resolve(scene))
     ds = record.build(out)
-    assert out.sim.scene.dimension == 3 and ds.sizes["component"] == 3
-    assert not out.failed and float(ds.runout.values[-1]) > 0.0
+    assert out.sim.scene.dimension == 3 and ds.sizes["component"] == 3 and not out.failed
+    # the symmetry planes hold the particles in the slab: out-of-plane drift below dx/4
+    y0, y1 = ds.position.isel(snapshot=0).values[:, 1], ds.position.isel(snapshot=-1).values[:, 1]
+    assert np.abs(y1 - y0).max() < 0.25 * 0.02 and 0 < y1.min() and y1.max() < 0.04
+    released = float(ds.potential_energy[0] - ds.potential_energy[-1])
+    budget = (ds.kinetic_energy + ds.potential_energy - ds.potential_energy[0] + ds.work_stress + ds.work_viscous
+              + ds.work_friction + ds.work_damping + ds.work_contact - ds.work_wall)
+    assert float(abs(budget).max()) < 1e-3 * released
+    # plane strain: the slab follows the 2D column (measured: runout 0.125 against 0.151 at
+    # 1 tc, the slab two particles thick; its particles move out of plane by up to 9 % of the speed)
+    plane = record.build(runner.run(resolve(column(1.0, 0.02, simsand(0.95),
+                                                   run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.5}}))))
+    assert abs(float(ds.runout_final) / float(plane.runout_final) - 1) < 0.2
+    assert abs(float(ds.height_final) / float(plane.height_final) - 1) < 0.02
