@@ -129,16 +129,20 @@ def test_expected_error_table_interpolates_and_marks_its_edges():
     with SIMSAND on its default base and numerics."""
     from sphsand import accuracy, resolve
 
-    data = accuracy.table()
-    a, n = data["aspect_ratio"], data["particles_across"]
-    for i, ai in enumerate(a):
-        for j, nj in enumerate(n):
+    columns = accuracy.table()["columns"]
+    a = sorted(columns)
+    for ai in a:
+        col = columns[ai]
+        for j, nj in enumerate(col["particles_across"][:-1]):
             got = accuracy.expected_error(ai, nj)
-            assert got["runout"] == pytest.approx(data["runout"][i, j]) and not got["outside"]
-    mid = accuracy.expected_error((a[0] * a[1]) ** 0.5, n[0])
-    assert mid["runout"] == pytest.approx(0.5 * (data["runout"][0, 0] + data["runout"][1, 0]))
-    edge = accuracy.expected_error(a[-1] * 2, n[-1] * 2)
-    assert edge["outside"] and edge["runout"] == pytest.approx(data["runout"][-1, -1])
+            assert got["runout"] == pytest.approx(col["runout"][j]) and not got["outside"]
+        finest = accuracy.expected_error(ai, col["particles_across"][-1])  # the reference itself
+        assert np.isnan(finest["runout"]) and finest["outside"]
+    n0 = columns[a[0]]["particles_across"][0]
+    mid = accuracy.expected_error((a[0] * a[1]) ** 0.5, n0)
+    assert mid["runout"] == pytest.approx(0.5 * (columns[a[0]]["runout"][0] + columns[a[1]]["runout"][0]))
+    edge = accuracy.expected_error(a[-1] * 2, n0)
+    assert edge["outside"] and edge["runout"] == pytest.approx(columns[a[-1]]["runout"][0])
     column = {"scene": "column", "spacing": 0.0125, "column": {"aspect_ratio": 1.5},
               "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}}}
     assert accuracy.for_scene(resolve(column))["runout"] == pytest.approx(accuracy.expected_error(1.5, 8)["runout"])

@@ -6,8 +6,10 @@ on the paper's fixed base, from 12.5 mm down to 2 mm (1.25 mm at a = 1.5). For e
 gives the signed relative difference (value - reference) / reference of the final runout and
 height, where the reference is the ladder's limit at zero spacing when the ladder is in its
 asymptotic range, and the finest run otherwise (then the error is a lower bound: the finest run
-is not converged either). A run in between is interpolated bilinearly in log a and log(di/dx),
-and one outside the study's range takes its nearest edge, marked as such. This is an estimate
+is not converged either). A run in between is interpolated in log(di/dx) along each measured
+aspect ratio, then in log a; one outside the study's range takes its nearest edge, marked as
+such, and one at or finer than the finest rung of a neighbouring aspect ratio gets NaN (the
+study has nothing finer to compare it with). This is an estimate
 for the template column: a channel, a custom scene, another model or other numerics get none.
 """
 
@@ -24,14 +26,15 @@ from .config import yaml_load
 
 @functools.cache
 def table() -> dict:
+    """{"basis": str, "columns": {a: {"particles_across": [...], "runout": [...], "height": [...]}}}"""
     text = resources.files("sphsand").joinpath("data/expected_error.yaml").read_text()
     data = yaml_load(text)
-    for key in ("runout", "height"):
-        data[key] = np.array(data[key], dtype=float)
+    data["columns"] = {float(a): {k: np.asarray(v, dtype=float) for k, v in col.items() if k != "reference"}
+                       for a, col in data["columns"].items()}
     return data
 
 
-def _bracket(values: list, x: float) -> tuple[int, int, float, bool]:
+def _bracket(values, x: float) -> tuple[int, int, float, bool]:
     """Indices and weight of x between the sorted values (in log), and whether x lay outside."""
     logs = np.log(np.asarray(values, dtype=float))
     lx = math.log(x)
@@ -44,16 +47,26 @@ def _bracket(values: list, x: float) -> tuple[int, int, float, bool]:
 
 def expected_error(aspect_ratio: float, particles_across: float) -> dict:
     """{runout, height: signed relative error; outside: bool; basis: str} for a column of
-    aspect ratio a with di/dx = particles_across particles across its base."""
+    aspect ratio a with di/dx = particles_across particles across its base: interpolated in
+    log(di/dx) along each measured aspect ratio's rungs, then in log a between them."""
     data = table()
-    i0, i1, wa, out_a = _bracket(data["aspect_ratio"], aspect_ratio)
-    j0, j1, wr, out_r = _bracket(data["particles_across"], particles_across)
-    result = {"outside": out_a or out_r, "basis": data["basis"]}
+    columns = data["columns"]
+    ratios = sorted(columns)
+    i0, i1, wa, outside = _bracket(ratios, aspect_ratio)
+    result = {"outside": outside, "basis": data["basis"]}
+    along = []
+    for a in (ratios[i0], ratios[i1]):
+        col = columns[a]
+        if particles_across >= col["particles_across"][-1] * (1 - 1e-9):
+            # at or beyond the reference (the finest rung) of this aspect ratio: no estimate
+            along.append({"runout": math.nan, "height": math.nan})
+            result["outside"] = True
+            continue
+        j0, j1, wr, out_r = _bracket(col["particles_across"], particles_across)
+        result["outside"] = result["outside"] or out_r
+        along.append({key: (1 - wr) * col[key][j0] + wr * col[key][j1] for key in ("runout", "height")})
     for key in ("runout", "height"):
-        grid = data[key]
-        low = (1 - wr) * grid[i0, j0] + wr * grid[i0, j1]
-        high = (1 - wr) * grid[i1, j0] + wr * grid[i1, j1]
-        result[key] = float((1 - wa) * low + wa * high)
+        result[key] = float((1 - wa) * along[0][key] + wa * along[1][key])
     return result
 
 
@@ -77,29 +90,26 @@ def for_scene(scene) -> dict | None:
 
 
 def build_table(finals: dict, base_length: float = 0.1) -> dict:
-    """{a: {spacing: (runout, height)}} of a convergence study -> the table's data: the signed
-    relative error of each rung against the reference (the Richardson limit of the finest three
-    rungs when they are in the asymptotic range, the finest run otherwise), on the rungs common
-    to every aspect ratio."""
+    """{a: {spacing: (runout, height)}} of a convergence study -> the table's data: per aspect
+    ratio, the signed relative error of each rung against the reference (the Richardson limit
+    of the finest three rungs when they are in the asymptotic range, the finest run otherwise)."""
     from .richardson import extrapolate
 
-    common = sorted(set.intersection(*(set(rungs) for rungs in finals.values())), reverse=True)
-    out = {"aspect_ratio": sorted(finals), "particles_across": [round(base_length / dx, 6) for dx in common],
-           "runout": [], "height": [], "reference": {}}
-    for a in out["aspect_ratio"]:
-        rungs = sorted(finals[a], reverse=True)
+    columns = {}
+    for a in sorted(finals):
+        rungs = sorted(finals[a], reverse=True)  # coarse to fine
         dx = np.array(rungs)
-        reference = {}
+        col = {"particles_across": [round(base_length / d, 6) for d in rungs], "reference": {}}
         for k, key in enumerate(("runout", "height")):
             values = np.array([finals[a][d][k] for d in rungs])
             est = extrapolate(dx[-3:], values[-3:]) if len(rungs) >= 3 else None
             asymptotic = est is not None and est.flag == 0
             ref = est.limit if asymptotic else values[-1]
-            reference[key] = {"value": round(float(ref), 4),
-                              "kind": "limit" if asymptotic else f"finest run ({rungs[-1] * 1000:g} mm)"}
-            out[key].append([round(float(finals[a][d][k] / ref - 1.0), 4) for d in common])
-        out["reference"][a] = reference
-    return out
+            col["reference"][key] = {"value": round(float(ref), 4),
+                                     "kind": "limit" if asymptotic else f"finest run ({rungs[-1] * 1000:g} mm)"}
+            col[key] = [round(float(v / ref - 1.0), 4) for v in values]
+        columns[float(a)] = col
+    return {"columns": columns}
 
 
 def finals_of_study(ds) -> dict:
@@ -122,8 +132,7 @@ def write_table(data: dict, path, source: str) -> None:
               "# the base, di/dx), signed (value - reference) / reference, from the convergence study of\n"
               "# sphsand: the column template, e0 = 0.95, default numerics, the paper's fixed base.\n"
               f"# Written by sphsand.accuracy from {source}; docs/validation.md shows it as a table.\n")
-    body = {"basis": data["basis"], "aspect_ratio": data["aspect_ratio"], "particles_across": data["particles_across"],
-            "runout": data["runout"], "height": data["height"], "reference": data["reference"]}
+    body = {"basis": data["basis"], "columns": data["columns"]}
     with open(path, "w") as f:
         f.write(header + yaml.safe_dump(body, sort_keys=False, default_flow_style=None, width=100))
 
@@ -148,8 +157,8 @@ def main(argv=None) -> int:
 
 
 def basis(data: dict) -> str:
-    kinds = sorted({r["kind"] for ref in data["reference"].values() for r in ref.values()})
-    return "relative to " + " or ".join(kinds) + " of each aspect ratio"
+    kinds = sorted({r["kind"].split(" (")[0] for col in data["columns"].values() for r in col["reference"].values()})
+    return "relative to the " + " or the ".join(kinds) + " of each measured aspect ratio (the table says which)"
 
 
 if __name__ == "__main__":

@@ -2,24 +2,26 @@
 # the base, di/dx), signed (value - reference) / reference, from the convergence study of
 # sphsand: the column template, e0 = 0.95, default numerics, the paper's fixed base.
 # Written by sphsand.accuracy from individual runs of the convergence study's scenes (one thread, 2-core Intel Xeon VM); docs/validation.md shows it as a table.
-basis: relative to finest run (10 mm) or finest run (2 mm) or finest run (5 mm) of each aspect ratio
-aspect_ratio: [0.5, 1.5, 7.0]
-particles_across: [8.0, 10.0]
-runout:
-- [-0.2827, -0.2033]
-- [-0.3632, -0.3426]
-- [-0.0999, 0.0]
-height:
-- [-0.0014, 0.0002]
-- [0.0273, 0.0145]
-- [-0.0154, 0.0]
-reference:
+basis: relative to the finest run of each measured aspect ratio (the table says which)
+columns:
   0.5:
-    runout: {value: 0.521, kind: finest run (5 mm)}
-    height: {value: 0.499, kind: finest run (5 mm)}
+    particles_across: [8.0, 10.0, 20.0, 25.0, 40.0, 50.0]
+    reference:
+      runout: {value: 0.683, kind: finest run (2 mm)}
+      height: {value: 0.4988, kind: finest run (2 mm)}
+    runout: [-0.4528, -0.3923, -0.2372, -0.2341, -0.0775, 0.0]
+    height: [-0.0011, 0.0005, 0.0003, -0.0391, 0.0001, 0.0]
   1.5:
-    runout: {value: 2.6591, kind: finest run (2 mm)}
-    height: {value: 1.0991, kind: finest run (2 mm)}
+    particles_across: [8.0, 10.0, 20.0, 25.0, 40.0, 50.0]
+    reference:
+      runout: {value: 2.6591, kind: finest run (2 mm)}
+      height: {value: 1.0991, kind: finest run (2 mm)}
+    runout: [-0.3632, -0.3426, -0.173, -0.2388, -0.1362, 0.0]
+    height: [0.0273, 0.0145, -0.0028, 0.0054, -0.0095, 0.0]
   7.0:
-    runout: {value: 8.096, kind: finest run (10 mm)}
-    height: {value: 2.005, kind: finest run (10 mm)}
+    particles_across: [8.0, 10.0, 20.0]
+    reference:
+      runout: {value: 8.2753, kind: finest run (5 mm)}
+      height: {value: 1.9808, kind: finest run (5 mm)}
+    runout: [-0.1194, -0.0217, 0.0]
+    height: [-0.0034, 0.0122, 0.0]
