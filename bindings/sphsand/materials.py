@@ -46,6 +46,8 @@ DEFAULTS = {
     "simsand": dict(SIMSAND_NUMERICS),
 }
 
+WATER_DENSITY = 1000.0  # kg/m^3
+
 SET_KEYS = {"model", "parameters", "density", "description", "source"}
 
 
@@ -85,6 +87,52 @@ def named_set(name: str) -> dict:
         raise ConfigError(f"scene: material.set = {name!r} is not a known set; allowed: "
                           + ", ".join(builtin_names()) + ", or the path of a set file ending in .yaml")
     return dict(_builtin(name), parameters=dict(_builtin(name)["parameters"]))
+
+
+def resolve_material(config: dict) -> dict:
+    """A scene's material block -> {name, density, parameters}: the set, the model's defaults
+    and the given parameters merged, checked, and the density (for SIMSAND from G_s and e0)."""
+    mat = config["material"]
+    name = mat["model"]
+    params: dict = {}
+    density = mat.get("density")
+    if "set" in mat:
+        named = named_set(mat["set"])
+        if named["model"] != name:
+            raise ConfigError(
+                f"scene: material.set = {mat['set']!r} is a {named['model']} set and contradicts "
+                f"material.model = {name!r}; allowed built-in sets for {name}: "
+                + ", ".join(k for k in builtin_names() if named_set(k)["model"] == name)
+            )
+        params.update(named["parameters"])
+        density = density if density is not None else named.get("density")
+    for k, v in DEFAULTS[name].items():
+        params.setdefault(k, v)
+    params.update(mat.get("parameters", {}))
+    missing = [k for k in REQUIRED[name] if k not in params]
+    if missing:
+        raise ConfigError(
+            f"scene: material.parameters.{missing[0]} is missing; model {name!r} requires "
+            + ", ".join(REQUIRED[name])
+        )
+    if name == "drucker_prager" and params["dilatancy_angle"] > params["friction_angle"]:
+        raise ConfigError(
+            f"scene: material.parameters.dilatancy_angle = {params['dilatancy_angle']} exceeds "
+            f"friction_angle = {params['friction_angle']}; allowed: 0 <= dilatancy_angle <= friction_angle"
+        )
+    if name == "simsand":
+        lo, hi, e0 = params["void_ratio_lower"], params["void_ratio_upper"], params["initial_void_ratio"]
+        if not lo < hi:
+            raise ConfigError(f"scene: material.parameters.void_ratio_lower = {lo} must be < void_ratio_upper = {hi}")
+        if not lo <= e0 <= hi:
+            raise ConfigError(
+                f"scene: material.parameters.initial_void_ratio = {e0} outside the bounds [{lo}, {hi}]"
+            )
+        if density is None:
+            density = mat.get("specific_gravity", 2.65) * WATER_DENSITY / (1.0 + e0)
+    if density is None:
+        raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
+    return {"name": name, "density": float(density), "parameters": params}
 
 
 def critical_friction_angle(model: dict) -> float:

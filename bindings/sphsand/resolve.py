@@ -14,10 +14,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core, materials
+from . import _core, scene_extras, scenes
 from .config import ConfigError, load
-
-WATER_DENSITY = 1000.0  # kg/m^3
+from .materials import resolve_material
 
 
 @dataclass
@@ -27,50 +26,6 @@ class ResolvedScene:
     dimension: int
     extras: dict = field(default_factory=dict)  #: template data (column geometry, gate, probes)
     derived: dict = field(default_factory=dict)  #: resolved walls, particle count, h
-
-
-def resolve_material(config: dict) -> dict:
-    mat = config["material"]
-    name = mat["model"]
-    params: dict = {}
-    density = mat.get("density")
-    if "set" in mat:
-        named = materials.named_set(mat["set"])
-        if named["model"] != name:
-            raise ConfigError(
-                f"scene: material.set = {mat['set']!r} is a {named['model']} set and contradicts "
-                f"material.model = {name!r}; allowed built-in sets for {name}: "
-                + ", ".join(k for k in materials.builtin_names() if materials.named_set(k)["model"] == name)
-            )
-        params.update(named["parameters"])
-        density = density if density is not None else named.get("density")
-    for k, v in materials.DEFAULTS[name].items():
-        params.setdefault(k, v)
-    params.update(mat.get("parameters", {}))
-    missing = [k for k in materials.REQUIRED[name] if k not in params]
-    if missing:
-        raise ConfigError(
-            f"scene: material.parameters.{missing[0]} is missing; model {name!r} requires "
-            + ", ".join(materials.REQUIRED[name])
-        )
-    if name == "drucker_prager" and params["dilatancy_angle"] > params["friction_angle"]:
-        raise ConfigError(
-            f"scene: material.parameters.dilatancy_angle = {params['dilatancy_angle']} exceeds "
-            f"friction_angle = {params['friction_angle']}; allowed: 0 <= dilatancy_angle <= friction_angle"
-        )
-    if name == "simsand":
-        lo, hi, e0 = params["void_ratio_lower"], params["void_ratio_upper"], params["initial_void_ratio"]
-        if not lo < hi:
-            raise ConfigError(f"scene: material.parameters.void_ratio_lower = {lo} must be < void_ratio_upper = {hi}")
-        if not lo <= e0 <= hi:
-            raise ConfigError(
-                f"scene: material.parameters.initial_void_ratio = {e0} outside the bounds [{lo}, {hi}]"
-            )
-        if density is None:
-            density = mat.get("specific_gravity", 2.65) * WATER_DENSITY / (1.0 + e0)
-    if density is None:
-        raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
-    return {"name": name, "density": float(density), "parameters": params}
 
 
 def _check_output_times(config: dict) -> None:
@@ -180,26 +135,8 @@ def _inside(point, lower, upper, tol) -> bool:
     return bool(np.all(p >= np.asarray(lower) - tol) and np.all(p <= np.asarray(upper) + tol))
 
 
-def resolve(source) -> ResolvedScene:
-    """Scene (path, mapping or loaded config) -> ResolvedScene."""
-    from .config import read_yaml
-
-    raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
-    config = load(raw)
-    _refuse_ignored(raw)
-    extras: dict = {}
-    if config.get("scene", "custom") != "custom":
-        from . import scenes
-
-        config, extras = scenes.expand(config, raw)
-    dim = int(config["dimension"])
-    for key in ("spacing", "bodies"):
-        if key not in config:
-            raise ConfigError(f"scene: {key} is missing; a custom scene needs spacing, bodies and (optionally) walls")
-    dx = float(config["spacing"])
-    material = resolve_material(config)
-    gravity = _vector(config.get("gravity", [0.0] * (dim - 1) + [-9.81]), dim, "gravity")
-
+def _bodies(config: dict, dim: int, dx: float) -> tuple[np.ndarray, np.ndarray]:
+    """The material particles of the bodies, on the lattice of the spacing: positions, velocities."""
     limit = int(config["numerics"]["max_particles"])
     blocks, velocities = [], []
     for k, body in enumerate(config["bodies"]):
@@ -234,15 +171,12 @@ def resolve(source) -> ResolvedScene:
     if sum(len(b) for b in blocks) > limit:
         raise ConfigError(f"scene: the bodies hold {sum(len(b) for b in blocks):,} particles, more than "
                           f"numerics.max_particles = {limit:,}; allowed: a coarser spacing, or raise numerics.max_particles")
-    _check_output_times(config)
-    positions = np.ascontiguousarray(np.concatenate(blocks))
-    vel = np.ascontiguousarray(np.concatenate(velocities))
-    walls = _walls(config, dim)
-    if config.get("scene", "custom") == "custom":
-        from . import scenes
+    return np.ascontiguousarray(np.concatenate(blocks)), np.ascontiguousarray(np.concatenate(velocities))
 
-        extras = scenes.custom_extras(config, positions, material["density"], gravity)
 
+def _domain(config: dict, positions: np.ndarray, walls: list, dim: int) -> tuple[list, list]:
+    """The domain (given, or the bodies' and walls' bounding box padded by its size), checked
+    to hold the bodies and the walls."""
     if "domain" in config:
         lower = _vector(config["domain"]["lower"], dim, "domain.lower")
         upper = _vector(config["domain"]["upper"], dim, "domain.upper")
@@ -253,7 +187,6 @@ def resolve(source) -> ResolvedScene:
         lo_b, hi_b = np.min(pts, axis=0), np.max(pts, axis=0)
         pad = np.max(hi_b - lo_b)
         lower, upper = (lo_b - pad).tolist(), (hi_b + pad).tolist()
-        config["domain"] = {"lower": lower, "upper": upper}
     if not (np.all(positions >= np.array(lower)) and np.all(positions <= np.array(upper))):
         raise ConfigError(f"scene: bodies extend outside domain {lower} .. {upper}")
     for k, w in enumerate(walls):
@@ -263,7 +196,12 @@ def resolve(source) -> ResolvedScene:
                     f"scene: walls[{k}] ({w['name']!r}) span corner {c} lies outside the domain "
                     f"{lower} .. {upper}; allowed: walls inside the domain"
                 )
+    return lower, upper
 
+
+def _engine_numerics(config: dict, raw: dict) -> dict:
+    """The numerics the engine takes: a fixed time step or the adaptive one's controls, not both;
+    without the Python-side keys."""
     numerics = dict(config["numerics"])
     given = raw.get("numerics", {}) if isinstance(raw.get("numerics"), dict) else {}
     if numerics.get("time_step") is not None:
@@ -276,30 +214,58 @@ def resolve(source) -> ResolvedScene:
         numerics.pop("time_step", None)
     for key in ("threads", "max_particles"):  # Python-side only
         numerics.pop(key, None)
+    if not math.isfinite(numerics["h_over_dx"] * float(config["spacing"])):
+        raise ConfigError("scene: numerics.h_over_dx * spacing is not finite")
+    return numerics
+
+
+def resolve(source) -> ResolvedScene:
+    """Scene (path, mapping or loaded config) -> ResolvedScene. A template is expanded first
+    into the bodies, walls, domain, initial stress and probe a custom scene would give; from
+    there every scene takes the same path."""
+    from .config import read_yaml
+
+    raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
+    config = load(raw)
+    _refuse_ignored(raw)
+    material = resolve_material(config)
+    template = config.get("scene", "custom") != "custom"
+    if template:
+        config = scenes.expand(config, raw, material)
+    else:
+        for block in ("column", "channel"):
+            if block in config:
+                raise ConfigError(f"scene: {block} block given with scene = 'custom' (it would be ignored); allowed: "
+                                  f"scene = {block!r} to use the template, or bodies, walls, geostatic_stress and probe")
+    for key in ("spacing", "bodies"):
+        if key not in config:
+            raise ConfigError(f"scene: {key} is missing; a custom scene needs spacing, bodies and (optionally) walls")
+    dim, dx = int(config["dimension"]), float(config["spacing"])
+    gravity = _vector(config.get("gravity", [0.0] * (dim - 1) + [-9.81]), dim, "gravity")
+    positions, velocities = _bodies(config, dim, dx)
+    _check_output_times(config)
+    walls = _walls(config, dim)
+    extras = scene_extras.build(config, positions, material, gravity)
+    lower, upper = _domain(config, positions, walls, dim)
+    numerics = _engine_numerics(config, raw)
     engine = {
         "spacing": dx, "density": material["density"], "gravity": gravity,
         "domain": {"lower": lower, "upper": upper},
         "numerics": numerics,
         "model": {"name": material["name"], **material["parameters"]},
-        "positions": positions, "velocities": vel,
+        "positions": positions, "velocities": velocities,
         "walls": walls,
     }
     if "stresses" in extras:
         engine["stresses"] = np.ascontiguousarray(extras.pop("stresses"))
     resolved = copy.deepcopy(config)
+    resolved["domain"] = {"lower": lower, "upper": upper}
     resolved["material"] = {**config["material"], "density": material["density"], "parameters": material["parameters"]}
     resolved["material"].pop("specific_gravity", None)  # the density it gave is recorded
     resolved["gravity"] = gravity
-    if config.get("scene", "custom") != "custom":
-        # the template rebuilds these from the scene: keep the record's scene re-runnable
-        for key in ("bodies", "walls", "domain"):
+    if template:  # the template rebuilds these from the scene: keep the record's scene re-runnable
+        for key in scenes.BUILT:
             resolved.pop(key, None)
-    derived = {
-        "domain": {"lower": lower, "upper": upper},
-        "walls": walls,
-        "n_particles": int(len(positions)),
-        "smoothing_length": numerics["h_over_dx"] * dx,
-    }
-    if not math.isfinite(derived["smoothing_length"]):
-        raise ConfigError("scene: numerics.h_over_dx * spacing is not finite")
+    derived = {"domain": {"lower": lower, "upper": upper}, "walls": walls, "n_particles": int(len(positions)),
+               "smoothing_length": numerics["h_over_dx"] * dx}
     return ResolvedScene(config=resolved, engine=engine, dimension=dim, extras=extras, derived=derived)

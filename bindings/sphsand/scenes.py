@@ -24,28 +24,18 @@ import math
 import numpy as np
 
 from . import materials
+from .config import ConfigError, fill_defaults, load, scene_schema
 from .lube import lube_runout
-from .config import ConfigError, fill_defaults, scene_schema
+from .scene_extras import k0_default
+
+#: the blocks a template writes itself (a scene with a template may not give them)
+BUILT = ("bodies", "walls", "domain", "geostatic_stress", "probe")
 
 
-def _friction_default(config: dict) -> float:
-    from .resolve import resolve_material
-
-    mat = resolve_material(config)
-    phi = materials.critical_friction_angle({"name": mat["name"], "parameters": mat["parameters"]})
+def _friction_default(material: dict) -> float:
+    """tan(phi_c / 2), the paper's plate friction, of a resolved material (0 without a friction angle)."""
+    phi = materials.critical_friction_angle(material)
     return math.tan(math.radians(phi) / 2) if phi > 0 else 0.0
-
-
-def k0_default(config: dict) -> float:
-    """Jaky's K0 = 1 - sin(phi_c) of a frictional model, nu / (1 - nu) of a linear elastic one."""
-    from .resolve import resolve_material
-
-    mat = resolve_material(config)
-    phi = materials.critical_friction_angle({"name": mat["name"], "parameters": mat["parameters"]})
-    if phi > 0:
-        return 1.0 - math.sin(math.radians(phi))
-    nu = mat["parameters"]["poisson_ratio"]
-    return nu / (1 - nu)
 
 
 def _wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw):
@@ -67,16 +57,6 @@ def _base(block: dict, kind: str, mu_default: float) -> dict:
         base.setdefault("friction", mu_default)
     block["base"] = base
     return base
-
-
-def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float, k0: float) -> np.ndarray:
-    """The K0 state under a free surface at height `surface` (tension positive, six components)."""
-    depth = surface - positions[:, -1]
-    sv = -rho * g * depth
-    stress = np.zeros((len(positions), 6))
-    stress[:, :3] = (k0 * sv)[:, None]
-    stress[:, positions.shape[1] - 1] = sv  # the vertical axis is the last coordinate
-    return stress
 
 
 # the run a template sets, in units of tc = sqrt(hi / g) (Lube et al. 2005 find rest by about 3 tc)
@@ -112,12 +92,13 @@ def _run_defaults(config: dict, raw: dict, tc: float) -> None:
         run["rest"] = fill_defaults({"hold_time": REST_HOLD_TC * tc}, scene_schema(), schema["rest"])
 
 
-def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
-    """Column or channel template -> (config with bodies, walls and domain; extras)."""
-    raw = raw if raw is not None else config
+def expand(config: dict, raw: dict, material: dict) -> dict:
+    """A column or channel template (`config` validated with defaults, `raw` as written,
+    `material` resolved) -> the scene as a custom one would write it: bodies, walls, domain,
+    geostatic_stress and probe, with the template's own block and run defaults."""
     config = copy.deepcopy(config)
     kind = config["scene"]
-    for key in ("bodies", "walls", "domain", "geostatic_stress", "probe"):
+    for key in BUILT:
         if key in raw:
             raise ConfigError(f"scene: {key} cannot be given with scene = {kind!r} (the template builds it); "
                               "allowed: use scene = 'custom' to give bodies, walls, domain, geostatic_stress and probe")
@@ -128,7 +109,7 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
     g = 9.81
     config["gravity"] = config.get("gravity", [0.0] * (dim - 1) + [-g])
     g = float(np.linalg.norm(config["gravity"]))
-    mu_default = _friction_default(config)
+    mu_default = _friction_default(material)
     if kind == "column":
         if "channel" in raw:
             raise ConfigError("scene: channel block given with scene = 'column'; allowed: column")
@@ -209,75 +190,20 @@ def expand(config: dict, raw: dict | None = None) -> tuple[dict, dict]:
     config["domain"] = domain
     tc = math.sqrt(hi / g) if g > 0 else 1.0
     _run_defaults(config, raw, tc)
-
-    from .resolve import _lattice, resolve_material
-
-    mat = resolve_material(config)
-    box = body["box"]
-    positions = _lattice(box["lower"], box["upper"], dx, "the column", config["numerics"]["max_particles"])
-    stresses = geostatic_stress(positions, height, mat["density"], g, k0_default(config))
-    extras = {"geometry": {"back_x": 0.0, "base_z": 0.0, "di": di, "hi": hi, "kind": kind},
-              "stresses": stresses}
-    return config, extras
-
-
-AXES = {"x": (0, 1.0), "-x": (0, -1.0), "y": (1, 1.0), "-y": (1, -1.0)}
-
-
-def custom_extras(config: dict, positions: np.ndarray, density: float, gravity: list) -> dict:
-    """What a custom scene asks of the template machinery: the geostatic initial stress
-    (`geostatic_stress`) and the runout/height probe (`probe`)."""
-    for block in ("column", "channel"):
-        if block in config:
-            raise ConfigError(f"scene: {block} block given with scene = 'custom' (it would be ignored); allowed: "
-                              f"scene = {block!r} to use the template, or bodies, walls, geostatic_stress and probe")
-    extras: dict = {}
-    dx, dim = float(config["spacing"]), positions.shape[1]
-    top = float(positions[:, -1].max()) + 0.5 * dx
-    if "geostatic_stress" in config:
-        spec = config["geostatic_stress"]
-        g = float(np.linalg.norm(gravity))
-        if g == 0 or any(abs(c) > 1e-12 * g for c in gravity[:-1]):
-            raise ConfigError(f"scene: geostatic_stress with gravity = {gravity}; allowed: gravity along the last "
-                              "(vertical) axis, non-zero")
-        k0 = float(spec["k0"]) if "k0" in spec else k0_default(config)
-        surface = float(spec.get("surface", top))
-        if surface < top - 0.5 * dx - 1e-12:
-            raise ConfigError(f"scene: geostatic_stress.surface = {surface} lies below the top of the bodies "
-                              f"({top:g} m); allowed: surface >= {top:g}")
-        extras["stresses"] = geostatic_stress(positions, surface, density, g, k0)
-    if "probe" in config:
-        spec = config["probe"]
-        axis, sign = AXES[spec["flow_axis"]]
-        if axis == 1 and dim == 2:
-            raise ConfigError(f"scene: probe.flow_axis = {spec['flow_axis']!r} in 2D; allowed: 'x' or '-x'")
-        rear = float((sign * positions[:, axis]).min()) - 0.5 * dx
-        bottom = float(positions[:, -1].min()) - 0.5 * dx
-        origin = spec.get("origin")
-        if origin is not None and len(origin) != dim:
-            raise ConfigError(f"scene: probe.origin = {origin} must have {dim} components (dimension = {dim})")
-        along = sign * float(origin[axis]) if origin is not None else rear
-        base = float(origin[-1]) if origin is not None else bottom
-        extras["geometry"] = {"back_x": along, "base_z": base, "di": float(spec["reference_length"]),
-                              "hi": top - base, "kind": "custom", "axis": axis, "sign": sign}
-    return extras
+    config["geostatic_stress"] = {"surface": height, "k0": k0_default(material)}
+    config["probe"] = {"origin": [0.0] * dim, "flow_axis": "x", "reference_length": di, "initial_height": hi}
+    return config
 
 
 def as_custom(raw: dict) -> dict:
     """A column or channel scene (as written) as the custom scene it expands into (bodies, walls,
     domain, geostatic_stress and probe given explicitly): the same run, a starting point for one's own."""
-    from .config import load
-    from .resolve import resolve_material
-
-    expanded, extras = expand(load(raw), raw)
-    geo = extras["geometry"]
+    material = materials.resolve_material(load(raw))
+    expanded = expand(load(raw), raw, material)
     custom = {k: v for k, v in expanded.items() if k not in ("column", "channel", "scene")}
     custom["walls"] = [{k: v for k, v in w.items() if k != "friction" or w["condition"] == "coulomb"}
                        for w in expanded["walls"]]
     custom["scene"] = "custom"
-    custom["geostatic_stress"] = {"surface": geo["base_z"] + geo["hi"], "k0": k0_default(expanded)}
-    custom["probe"] = {"origin": [geo["back_x"]] + [0.0] * (int(expanded["dimension"]) - 2) + [geo["base_z"]],
-                       "flow_axis": "x", "reference_length": geo["di"]}
-    mat = resolve_material(expanded)
-    custom["material"] = {"model": mat["name"], "density": mat["density"], "parameters": mat["parameters"]}
+    custom["material"] = {"model": material["name"], "density": material["density"],
+                          "parameters": material["parameters"]}
     return custom

@@ -195,6 +195,7 @@ $defs:
       origin: {unit: "m", $ref: "#/$defs/point", description: "where the front is measured from along the flow axis and the height from, upwards (m); default: the bodies' rear end along the flow axis and their bottom"}
       flow_axis: {enum: [x, -x, y, -y], default: x, description: "the direction the material runs out in (y: 3D only)"}
       reference_length: {unit: "m", type: number, exclusiveMinimum: 0, description: "L, the initial length of the material along the flow axis (m); the runout is (d - L)/L and the height h/L"}
+      initial_height: {unit: "m", type: number, exclusiveMinimum: 0, description: "the material's initial height above the origin, for the record's time scale tc = sqrt(height / g) (m); default: the top of the bodies above the origin"}
 
   column:
     type: object
