@@ -22,6 +22,7 @@ add_library(sphsand_core STATIC
   core/src/walls.cpp
   core/src/simulation.cpp
   core/src/simulation_rates.cpp
+  core/src/simulation_walls.cpp
   core/src/simsand.cpp
   core/src/simsand_return.cpp
   core/src/simsand_block.cpp

@@ -18,7 +18,7 @@ import xarray as xr
 
 from . import _core
 from .config import fill_defaults, validate
-from .resolve import resolve_material
+from .materials import resolve_material
 
 
 def model(material="toyoura", e0: float | None = None, parameters: dict | None = None):

@@ -1,5 +1,6 @@
 // Simulation<D>: construction, the step, the time step, the guards and the advance loop (see
-// simulation.hpp); the pair loops of one step are in simulation_rates.cpp.
+// simulation.hpp); the pair loops of one step are in simulation_rates.cpp, the walls' physics in
+// simulation_walls.cpp.
 #include "sphsand/simulation.hpp"
 
 #include <chrono>
@@ -81,14 +82,6 @@ void Simulation<D>::set_clock(const Clock& c) {
 }
 
 template <int D>
-void Simulation<D>::update_walls_activity() {
-  for (std::size_t w = 0; w < spec_.walls.size(); ++w)
-    wall_velocity_[w] = spec_.walls[w].velocity_at(time_);
-  for (std::ptrdiff_t i = p_.n_soil; i < p_.n_total; ++i)
-    active_[i] = spec_.walls[p_.wall[i]].active_at(time_) ? 1 : 0;
-}
-
-template <int D>
 void Simulation<D>::build_neighbours(bool allow_sort) {
   // the material is re-sorted by cell at fixed steps (not when the list happens to be
   // rebuilt), so the storage order, and with it every sum, is the same after a restart
@@ -116,47 +109,10 @@ void Simulation<D>::build_neighbours(bool allow_sort) {
 template <int D>
 void Simulation<D>::drift() {
   const Real dt = dt_;
-  const Real d_min = 0.25 * spec_.spacing;
-  const std::size_t n_walls = spec_.walls.size();
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     contact_loss_[i] = 0.0;
     p_.position.row(i) += dt * p_.velocity.row(i);
-    // rigid contact: a material particle never passes a wall plane. The dummy particles push
-    // only as hard as the (interpolated) material stress, which is zero for a loose particle
-    // at p' = 0, so this constraint is the backstop: a particle closer than dx/4 to an active
-    // wall is put back at dx/4 and loses its velocity into the wall (inelastic contact).
-    for (std::size_t w = 0; w < n_walls; ++w) {
-      const WallSpec<D>& wall = spec_.walls[w];
-      if (!wall.active_at(time_)) continue;
-      const Vec<D> rel = p_.x(i) - wall.point_at(time_ + dt);
-      const Real d = rel.dot(wall.normal);
-      if (d >= d_min || d < -wall.layers * spec_.spacing) continue;
-      const auto t = wall_tangents<D>(wall.normal);
-      bool inside = true;
-      for (int a = 0; a < D - 1; ++a) {
-        const Real s = rel.dot(t.col(a));
-        inside = inside && s >= wall.lower[a] - spec_.spacing && s <= wall.upper[a] + spec_.spacing;
-      }
-      if (!inside) continue;
-      p_.position.row(i) += ((d_min - d) * wall.normal).transpose();
-      Vec<D> v = p_.v(i);
-      const Real vn = (v - wall_velocity_[w]).dot(wall.normal);
-      if (vn < 0) {
-        // the normal impulse m |vn| that stops the particle also carries friction: Coulomb
-        // walls take up to mu |vn| of the tangential speed (relative to the wall), no-slip
-        // walls all of it. (The friction of the force loop follows the stress at the plane;
-        // a particle held by this constraint instead would otherwise slide freely.)
-        Vec<D> vt = v - wall_velocity_[w] - vn * wall.normal;
-        const Real speed = vt.norm();
-        if (wall.condition == WallCondition::coulomb && speed > 0)
-          vt *= std::max(0.0, 1.0 - wall.friction * (-vn) / speed);
-        else if (wall.condition == WallCondition::no_slip)
-          vt.setZero();
-        const Vec<D> v_new = wall_velocity_[w] + vt;
-        p_.velocity.row(i) = v_new.transpose();
-        contact_loss_[i] += 0.5 * p_.mass[i] * (v.squaredNorm() - v_new.squaredNorm());
-      }
-    }
+    wall_contact(i, dt);
   });
   for_each_particle(p_.n_soil, p_.n_total, [&](std::ptrdiff_t i) {
     p_.position.row(i) += dt * wall_velocity_[p_.wall[i]].transpose();
@@ -242,33 +198,64 @@ Real Simulation<D>::stable_dt() const {
   return dt;
 }
 
+namespace {
+
+/// Wall-clock time of the step's phases: lap(phase) books the time since the last lap.
+class PhaseClock {
+ public:
+  explicit PhaseClock(PhaseTimes& times) : times_(times), mark_(std::chrono::steady_clock::now()) {}
+  void lap(double PhaseTimes::*phase) {
+    const auto now = std::chrono::steady_clock::now();
+    times_.*phase += std::chrono::duration<double>(now - mark_).count();
+    mark_ = now;
+  }
+
+ private:
+  PhaseTimes& times_;
+  std::chrono::steady_clock::time_point mark_;
+};
+
+}  // namespace
+
 template <int D>
 void Simulation<D>::step() {
-  using clock = std::chrono::steady_clock;
-  auto mark = clock::now();
-  auto lap = [&mark](double& phase) {
-    const auto now = clock::now();
-    phase += std::chrono::duration<double>(now - mark).count();
-    mark = now;
-  };
-  PhaseTimes& pt = phase_times_;
+  // the leapfrog of Yin et al. (2018), Eq. 5: forces at n, kick to n + 1/2, the rates with the
+  // new velocities, stress and density to n + 1, drift to n + 1
+  PhaseClock clock(phase_times_);
   update_walls_activity();
   build_neighbours(true);
-  lap(pt.neighbours);
+  clock.lap(&PhaseTimes::neighbours);
   fill_walls(false);
   compute_forces();
-  lap(pt.forces);
-  // kick: v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n
-  const Real kick = 0.5 * (dt_previous_ + dt_);
+  clock.lap(&PhaseTimes::forces);
+  const Real kick = 0.5 * (dt_previous_ + dt_);  // v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n
   for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
     p_.velocity.row(i) += kick * p_.acceleration.row(i);
   });
-  lap(pt.integration);
+  clock.lap(&PhaseTimes::integration);
   fill_walls(true);
   compute_velocity_gradient(grad_v_);
-  lap(pt.velocity_gradient);
-  // stress power with sigma^n and D^{n+1/2}, before the stress is updated
-  const auto power = reduce_sums<6>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 6>& acc) {
+  clock.lap(&PhaseTimes::velocity_gradient);
+  const auto power = step_power();  // with sigma^n, before the stress update
+  clock.lap(&PhaseTimes::integration);
+  update_density_and_stress(grad_v_);
+  clock.lap(&PhaseTimes::stress_update);
+  drift();
+  book_energy(power, kick);
+  time_ += dt_;
+  ++steps_;
+  check_guards();
+  clock.lap(&PhaseTimes::integration);
+  dt_previous_ = dt_;
+  dt_ = stable_dt();
+  clock.lap(&PhaseTimes::integration);
+  ++phase_times_.steps;
+}
+
+template <int D>
+std::array<double, 6> Simulation<D>::step_power() const {
+  // the stress power with sigma^n and D^{n+1/2}, and the powers the force loop booked per particle
+  return reduce_sums<6>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 6>& acc) {
     const MatD<D> Li = Eigen::Map<const MatD<D>>(grad_v_.data() + D * D * i).transpose();
     const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>();
     acc[0] += p_.mass[i] / p_.density[i] * (s.cwiseProduct(0.5 * (Li + Li.transpose()))).sum();
@@ -278,10 +265,10 @@ void Simulation<D>::step() {
     acc[4] -= power_damping_[i];
     acc[5] += power_wall_[i];
   });
-  lap(pt.integration);
-  update_density_and_stress(grad_v_);
-  lap(pt.stress_update);
-  drift();
+}
+
+template <int D>
+void Simulation<D>::book_energy(const std::array<double, 6>& power, Real kick) {
   ledger_.internal += dt_ * power[0];
   ledger_.stress += kick * power[1];
   ledger_.viscous += kick * power[2];
@@ -291,14 +278,6 @@ void Simulation<D>::step() {
   ledger_.contact += reduce_sums<1>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1>& acc) {
     acc[0] += contact_loss_[i];
   })[0];
-  time_ += dt_;
-  ++steps_;
-  check_guards();
-  lap(pt.integration);
-  dt_previous_ = dt_;
-  dt_ = stable_dt();
-  lap(pt.integration);
-  ++pt.steps;
 }
 
 template <int D>

@@ -14,6 +14,7 @@
 // compute_forces, says why).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -129,7 +130,12 @@ class Simulation {
   template <bool Corrected>
   void velocity_gradient_loop(RowBlock<D * D>& L);  ///< with the Bonet-Lok correction or not
   void update_density_and_stress(const RowBlock<D * D>& L);
+  /// The step's powers for the ledger: the stress power, then those the force loop booked.
+  std::array<double, 6> step_power() const;
+  void book_energy(const std::array<double, 6>& power, Real kick);
   void drift();
+  /// The rigid contact backstop of material particle i after its drift by dt (simulation_walls.cpp).
+  void wall_contact(std::ptrdiff_t i, Real dt);
   void check_guards() const;
   Real stable_dt() const;
 
