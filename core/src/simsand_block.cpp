@@ -6,7 +6,7 @@
 // solves are evaluated kLanes at a time, so the independent chains of several points overlap in
 // the pipeline. Each point goes through exactly the arithmetic of update_point, so the result
 // is the same to the last bit. A point that needs sub-steps, or whose Newton solve hands over
-// to the cutting plane, is done by update_point itself (rare: under 1 % of the updates).
+// to the cutting plane, is done by update_point itself (rare).
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -52,7 +52,7 @@ inline void Simsand::radial_stages(const Real* p, const Real* e, const Real* s3,
   }
 }
 
-// always_inline: GCC kept this one out of line in update_block's trial loop (3 % of a step)
+// always_inline: GCC kept this one out of line in update_block's trial loop, a call per point
 __attribute__((always_inline)) inline bool Simsand::begin_return(
     NewtonReturn& r, const Voigt6& sig, const Voigt6& deps, Real e, Real eps_d, Voigt6& sig_out,
     Real& eps_d_out) const {

@@ -19,8 +19,7 @@
 // prepare(i) just before its constitutive update of particle i and then stores the particle's
 // wave speed, so that the stress row of a particle is read and written once a step by one
 // thread. (As three passes, the rotation, the update and the wave speed, the rows moved between
-// the two cores' caches under the update's dynamic schedule: 0.6 ms of a 6.4 ms step at 10,000
-// particles on two threads.)
+// the cores' caches under the update's dynamic schedule: docs/performance.md.)
 #pragma once
 
 #include <cmath>

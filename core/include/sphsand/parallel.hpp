@@ -66,9 +66,9 @@ constexpr std::ptrdiff_t kBalanceBlock = 128;
 /// one contiguous range of items per thread whose boundaries balance the cost each block of
 /// kBalanceBlock items took in the previous call (equal ranges the first time). Contiguous
 /// ranges keep a particle's rows with the thread that the static loops give them (under a
-/// dynamic schedule they moved between the cores' caches: 0.2-0.3 ms of a 6 ms step at 10k
-/// particles on two threads). Each item still writes only its own outputs, so the results do
-/// not depend on the partition or on the number of threads. The object holds the costs
+/// dynamic schedule they moved between the cores' caches, docs/performance.md). Each item
+/// still writes only its own outputs, so the results do not depend on the partition or on the
+/// number of threads. The object holds the costs
 /// between calls: one per loop, owned by the caller, used by one loop at a time.
 class BalancedRanges {
  public:

@@ -132,7 +132,7 @@ class Simsand final : public ModelBase<Simsand> {
   /// strengths at the current iterate and ends the solve or moves it to the next iterate.
   /// substep() runs one solve to its end; update_block() runs a block's solves four at a time.
   struct NewtonReturn {  // no initialisers: begin_return sets every member (update_block
-                         // keeps 128 of them on the stack, and zeroing them cost 3 % of a step)
+                         // keeps 128 of them on the stack, and zeroing them would cost time)
     Voigt6 s_trial;                 ///< trial deviator
     Real p_trial, q_trial, s3;      ///< trial p', q and Lode S3 (kept by the return)
     Real shear, bulk_dilatancy;     ///< G and K A_d at the start of the sub-step
