@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core, scene_extras, scenes
-from .config import ConfigError, load
+from .config import ConfigError, load, scene_schema
 from .materials import resolve_material
 
 
@@ -98,34 +98,32 @@ def _walls(config: dict, dim: int) -> list[dict]:
     return out
 
 
+def _set_away(block: dict, key: str, schema_block: str) -> bool:
+    """Whether `block` gives `key` a value other than the scene schema's default for it."""
+    default = scene_schema()["$defs"][schema_block]["properties"][key]["default"]
+    return block.get(key, default) != default
+
+
 def _refuse_ignored(raw: dict) -> None:
     """Keys set away from their default where they would change nothing are refused, not ignored."""
-    from .config import scene_schema
-
-    defs = scene_schema()["$defs"]
     numerics = raw.get("numerics", {})
-    pairs = [("artificial_stress_epsilon", "artificial_stress", False), ("artificial_stress_exponent", "artificial_stress", False),
-             ("correction_floor", "gradient_correction", True)]
-    for key, switch, default in pairs:
-        if key in numerics and numerics[key] != defs["numerics"]["properties"][key]["default"] \
-                and not numerics.get(switch, default):
+    for key, switch, on in (("artificial_stress_epsilon", "artificial_stress", False),
+                            ("artificial_stress_exponent", "artificial_stress", False),
+                            ("correction_floor", "gradient_correction", True)):
+        if _set_away(numerics, key, "numerics") and not numerics.get(switch, on):
             raise ConfigError(f"scene: numerics.{key} = {numerics[key]} is given with numerics.{switch} = false (it "
                               f"would be ignored); allowed: {key} with {switch}: true")
     for k, wall in enumerate(raw.get("walls", [])):
-        if wall.get("friction", defs["wall"]["properties"]["friction"]["default"]) != \
-                defs["wall"]["properties"]["friction"]["default"] and wall.get("condition", "coulomb") != "coulomb":
+        if _set_away(wall, "friction", "wall") and wall.get("condition", "coulomb") != "coulomb":
             raise ConfigError(f"scene: walls[{k}].friction = {wall['friction']} with condition = {wall['condition']!r} "
                               "(no friction law on that wall: it would be ignored); allowed: friction with condition "
                               "'coulomb'")
     material = raw.get("material", {})
-    gravity_default = defs["material"]["properties"]["specific_gravity"]["default"]
-    if material.get("specific_gravity", gravity_default) != gravity_default and (
-            material.get("model") != "simsand" or "density" in material):
+    if _set_away(material, "specific_gravity", "material") and (material.get("model") != "simsand" or "density" in material):
         raise ConfigError(f"scene: material.specific_gravity = {material['specific_gravity']} would be ignored (it sets "
                           "the density of a simsand material from e0 when material.density is not given); allowed: "
                           "one of density and specific_gravity, specific_gravity with model 'simsand'")
-    thickness = raw.get("column", {}).get("slab_thickness", defs["column"]["properties"]["slab_thickness"]["default"])
-    if thickness != defs["column"]["properties"]["slab_thickness"]["default"] and int(raw.get("dimension", 2)) != 3:
+    if _set_away(raw.get("column", {}), "slab_thickness", "column") and int(raw.get("dimension", 2)) != 3:
         raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
                           "ignored); allowed: slab_thickness with dimension: 3")
 

@@ -11,6 +11,7 @@ Used by the Snakemake workflow (workflow/) and directly:
 from __future__ import annotations
 
 import copy
+import itertools
 import json
 import math
 from pathlib import Path
@@ -77,8 +78,6 @@ def dotted_axes(study: dict) -> dict:
 
 def _dotted_variants(study: dict) -> list:
     """Every combination of the dotted axes' values as a variant with `set`."""
-    import itertools
-
     axes = dotted_axes(study)
     out = []
     for values in itertools.product(*axes.values()):
