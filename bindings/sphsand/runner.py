@@ -153,9 +153,10 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
                         f"{run_cfg['geostatic']['max_time']:g} s (kinetic energy {geo['kinetic_energy']:.3g} J, "
                         f"tolerance {geo['tolerance']:.3g} J): the release would start out of equilibrium; "
                         "a time step above the stable one, or raise max_time / kinetic_tolerance")
-            series.add(0.0, **probe(sim))
+            values = probe(sim)
+            series.add(0.0, **values)
             if hasattr(progress, "sample"):
-                progress.sample({"t": sim.time, **probe(sim)})
+                progress.sample({"t": sim.time, **values})
             if 0.0 in cfg["output"]["snapshots"]:
                 snapshots.append(probes_mod.snapshot(sim))
             state["release_pe"] = series.values["potential_energy"][0]
