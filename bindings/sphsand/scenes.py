@@ -198,8 +198,9 @@ def expand(config: dict, raw: dict, material: dict) -> dict:
 def as_custom(raw: dict) -> dict:
     """A column or channel scene (as written) as the custom scene it expands into (bodies, walls,
     domain, geostatic_stress and probe given explicitly): the same run, a starting point for one's own."""
-    material = materials.resolve_material(load(raw))
-    expanded = expand(load(raw), raw, material)
+    config = load(raw)
+    material = materials.resolve_material(config)
+    expanded = expand(config, raw, material)
     custom = {k: v for k, v in expanded.items() if k not in ("column", "channel", "scene")}
     custom["walls"] = [{k: v for k, v in w.items() if k != "friction" or w["condition"] == "coulomb"}
                        for w in expanded["walls"]]
