@@ -17,11 +17,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sphsand import element  # noqa: E402
-from sphsand.materials import SIMSAND_NUMERICS, named_set  # noqa: E402
+from sphsand.materials import model_defaults, named_set  # noqa: E402
 
 
 def csl(p):
-    par = {**SIMSAND_NUMERICS, **named_set("toyoura")["parameters"]}
+    par = {**model_defaults("simsand"), **named_set("toyoura")["parameters"]}
     return par["void_ratio_ref"] - par["csl_lambda"] * (p / par["atmospheric_pressure"]) ** par["csl_xi"]
 
 

@@ -5,47 +5,36 @@ namespace sphsand::bind {
 
 ModelParams model_params(const py::dict& d) {
   const auto name = need(d, "name").cast<std::string>();
-  if (name == "linear_elastic") {
-    LinearElasticParams p;
-    p.youngs_modulus = num(d, "youngs_modulus");
-    p.poisson_ratio = num(d, "poisson_ratio");
-    return p;
+  ModelParams out;
+  bool found = false;
+  Models::for_each([&](const auto* tag) {
+    using Params = typename std::remove_cv_t<std::remove_pointer_t<decltype(tag)>>::Params;
+    if (found || name != Params::kName) return;
+    Params p;
+    Params::for_each_parameter([&](const char* key, auto member) {
+      using Value = std::remove_reference_t<decltype(p.*member)>;
+      p.*member = static_cast<Value>(num(d, key));
+    });
+    out = p;
+    found = true;
+  });
+  if (!found) {
+    std::string allowed;
+    for (const auto& n : model_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+    throw py::value_error("model.name = '" + name + "': allowed: " + allowed);
   }
-  if (name == "drucker_prager") {
-    DruckerPragerParams p;
-    p.youngs_modulus = num(d, "youngs_modulus");
-    p.poisson_ratio = num(d, "poisson_ratio");
-    p.friction_angle = num(d, "friction_angle");
-    p.dilatancy_angle = num(d, "dilatancy_angle");
-    p.cohesion = num(d, "cohesion");
-    return p;
-  }
-  if (name == "simsand") {
-    SimsandParams p;
-    p.bulk_modulus_ref = num(d, "bulk_modulus_ref");
-    p.poisson_ratio = num(d, "poisson_ratio");
-    p.elastic_exponent = num(d, "elastic_exponent");
-    p.friction_angle_cs = num(d, "friction_angle_cs");
-    p.void_ratio_ref = num(d, "void_ratio_ref");
-    p.csl_lambda = num(d, "csl_lambda");
-    p.csl_xi = num(d, "csl_xi");
-    p.dilatancy_constant = num(d, "dilatancy_constant");
-    p.hardening_constant = num(d, "hardening_constant");
-    p.interlocking_peak = num(d, "interlocking_peak");
-    p.interlocking_pt = num(d, "interlocking_pt");
-    p.atmospheric_pressure = num(d, "atmospheric_pressure");
-    p.initial_void_ratio = num(d, "initial_void_ratio");
-    p.min_pressure = num(d, "min_pressure");
-    p.tension_cutoff = num(d, "tension_cutoff");
-    p.void_ratio_lower = num(d, "void_ratio_lower");
-    p.void_ratio_upper = num(d, "void_ratio_upper");
-    p.yield_tolerance = num(d, "yield_tolerance");
-    p.max_substep_strain = num(d, "max_substep_strain");
-    p.max_iterations = static_cast<int>(num(d, "max_iterations"));
-    return p;
-  }
-  throw py::value_error("model.name = '" + name +
-                        "': allowed: linear_elastic, drucker_prager, simsand");
+  return out;
+}
+
+py::dict model_parameters() {
+  py::dict out;
+  Models::for_each([&](const auto* tag) {
+    using Params = typename std::remove_cv_t<std::remove_pointer_t<decltype(tag)>>::Params;
+    py::list keys;
+    Params::for_each_parameter([&](const char* key, auto) { keys.append(key); });
+    out[Params::kName] = keys;
+  });
+  return out;
 }
 
 Numerics numerics(const py::dict& d) {

@@ -35,6 +35,8 @@ inline Eigen::Matrix<Real, K, 1> vec(const py::dict& d, const char* key) {
 }
 
 ModelParams model_params(const py::dict& d);
+/// {model name: its parameter names, in the order of the parameter struct}
+py::dict model_parameters();
 Numerics numerics(const py::dict& d);
 template <int D>
 SceneSpec<D> scene_spec(const py::dict& d);

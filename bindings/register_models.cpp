@@ -33,10 +33,16 @@ py::dict driver_result(const ElementPath& r) {
 }  // namespace
 
 void register_models(py::module_& m) {
+  m.def("model_parameters", &model_parameters,
+        "{model name: its parameter names}: the models this engine was built with");
   using Ptr = std::shared_ptr<ConstitutiveModel>;
   py::class_<ConstitutiveModel, Ptr>(m, "Model")
       .def(py::init([](const py::dict& d) { return std::const_pointer_cast<ConstitutiveModel>(make_model(model_params(d))); }))
       .def_property_readonly("name", &ConstitutiveModel::name)
+      .def_property_readonly("critical_friction_angle", &ConstitutiveModel::critical_friction_angle,
+                             "friction angle at large strain (degrees), 0 without one")
+      .def_property_readonly("at_rest_coefficient", &ConstitutiveModel::at_rest_coefficient,
+                             "K0 of the material at rest under its own weight")
       .def_property_readonly("state_names", &ConstitutiveModel::state_names)
       .def("initial_state", [](const ConstitutiveModel& mdl, const Voigt6& stress, double rho) {
         return from_state(mdl.initial_state(stress, rho));

@@ -45,13 +45,25 @@ class ConfigError(ValueError):
 
 
 @functools.cache
+def model_schemas() -> dict:
+    """{model name: the schema entry of its parameters}, one file a model in schemas/models/."""
+    folder = resources.files("sphsand").joinpath("schemas/models")
+    files = sorted((p for p in folder.iterdir() if p.name.endswith(".yaml")), key=lambda p: p.name)
+    return {p.name[: -len(".yaml")]: yaml_load(p.read_text()) for p in files}
+
+
+@functools.cache
 def scene_schema() -> dict:
-    text = resources.files("sphsand").joinpath("schemas/scene.schema.yaml").read_text()
-    return yaml_load(text)
-
-
-def schema_path() -> Path:
-    return Path(str(resources.files("sphsand").joinpath("schemas/scene.schema.yaml")))
+    """The scene schema with every model's entry: `material.model` takes the models' names and
+    `material.parameters` is checked against the chosen model's entry ($defs.<name>)."""
+    schema = yaml_load(resources.files("sphsand").joinpath("schemas/scene.schema.yaml").read_text())
+    material = schema["$defs"]["material"]
+    material["properties"]["model"]["enum"] = list(model_schemas())
+    for name, entry in model_schemas().items():
+        schema["$defs"][name] = entry
+        material["allOf"].append({"if": {"properties": {"model": {"const": name}}},
+                                  "then": {"properties": {"parameters": {"$ref": f"#/$defs/{name}"}}}})
+    return schema
 
 
 def read_yaml(path: str | Path, what: str = "scene") -> dict:

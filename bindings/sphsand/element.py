@@ -18,7 +18,7 @@ import xarray as xr
 
 from . import _core
 from .config import fill_defaults, validate
-from .materials import resolve_material
+from .materials import parameter_names, resolve_material
 
 
 def model(material="toyoura", e0: float | None = None, parameters: dict | None = None):
@@ -33,7 +33,7 @@ def model(material="toyoura", e0: float | None = None, parameters: dict | None =
     if e0 is not None:
         params["initial_void_ratio"] = float(e0)
     block["parameters"] = params
-    if block["model"] != "simsand":
+    if "initial_void_ratio" not in parameter_names(block["model"]):  # no density from G_s and e0
         block.setdefault("density", 2000.0)
     config = {"material": block}
     validate(config, what="material")

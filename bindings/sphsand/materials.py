@@ -6,9 +6,11 @@ density, a description and its source. The built-in sets are the files of `mater
 bars of Bui et al. 2008); a scene names one by its name or gives the path of a file of its own
 (`material.set: my_sand.yaml`). Every set is checked against the scene schema when it is read.
 
-SIMSAND's numerical safeguards (min_pressure, tension_cutoff, the void-ratio bounds, the
-tolerances; p_at = 101.3 kPa as in the note of Yin et al.'s Table 1) are defaults of the model,
-not of a sand: docs/method.md, "SIMSAND at low pressure".
+A model's parameters, their ranges and defaults are its schema entry
+(`schemas/models/<name>.yaml`; SIMSAND's defaults are its numerical safeguards, docs/method.md,
+"SIMSAND at low pressure"); the checks that relate parameters to each other (a dilatancy angle
+at most the friction angle, e0 within the void-ratio bounds) are the model's own, made when the
+engine builds it. Nothing here knows a model by name.
 """
 
 from __future__ import annotations
@@ -17,34 +19,19 @@ import functools
 from importlib import resources
 from pathlib import Path
 
-from .config import ConfigError, read_yaml, validate
+from .config import ConfigError, model_schemas, read_yaml, validate
 
-SIMSAND_NUMERICS = {
-    "min_pressure": 100.0,
-    "tension_cutoff": 0.0,
-    "void_ratio_lower": 0.3,
-    "void_ratio_upper": 1.6,
-    "yield_tolerance": 1e-9,
-    "max_substep_strain": 1e-4,
-    "max_iterations": 50,
-    "atmospheric_pressure": 101.3e3,
-}
 
-#: parameters each model needs in the end (after the set and the defaults)
-REQUIRED = {
-    "linear_elastic": ["youngs_modulus", "poisson_ratio"],
-    "drucker_prager": ["youngs_modulus", "poisson_ratio", "friction_angle", "dilatancy_angle", "cohesion"],
-    "simsand": ["bulk_modulus_ref", "poisson_ratio", "elastic_exponent", "friction_angle_cs", "void_ratio_ref",
-                "csl_lambda", "csl_xi", "dilatancy_constant", "hardening_constant", "interlocking_peak",
-                "interlocking_pt", *SIMSAND_NUMERICS, "initial_void_ratio"],
-}
+def parameter_names(model: str) -> list[str]:
+    """The parameters of `model`, in the order of its schema entry (none for an unknown name)."""
+    entry = model_schemas().get(model)
+    return list(entry["properties"]) if entry else []
 
-#: defaults applied when a parameter is neither given nor in the chosen set
-DEFAULTS = {
-    "linear_elastic": {},
-    "drucker_prager": {"dilatancy_angle": 0.0, "cohesion": 0.0},
-    "simsand": dict(SIMSAND_NUMERICS),
-}
+
+def model_defaults(model: str) -> dict:
+    """The defaults of `model`'s schema entry: applied when a parameter is neither given nor in the set."""
+    return {k: v["default"] for k, v in model_schemas()[model]["properties"].items() if "default" in v}
+
 
 WATER_DENSITY = 1000.0  # kg/m^3
 
@@ -62,7 +49,7 @@ def _check(data: dict, where: str) -> dict:
         raise ConfigError(f"material set {where}: unknown key(s) {', '.join(map(repr, extra))}; allowed: "
                           + ", ".join(sorted(SET_KEYS)))
     if "model" not in data:
-        raise ConfigError(f"material set {where}: model is missing; allowed: linear_elastic, drucker_prager, simsand")
+        raise ConfigError(f"material set {where}: model is missing; allowed: " + ", ".join(model_schemas()))
     material = {k: data[k] for k in ("model", "parameters", "density") if k in data}
     try:
         validate({"material": material})
@@ -106,40 +93,41 @@ def resolve_material(config: dict) -> dict:
             )
         params.update(named["parameters"])
         density = density if density is not None else named.get("density")
-    for k, v in DEFAULTS[name].items():
+    for k, v in model_defaults(name).items():
         params.setdefault(k, v)
     params.update(mat.get("parameters", {}))
-    missing = [k for k in REQUIRED[name] if k not in params]
+    missing = [k for k in parameter_names(name) if k not in params]
     if missing:
         raise ConfigError(
             f"scene: material.parameters.{missing[0]} is missing; model {name!r} requires "
-            + ", ".join(REQUIRED[name])
+            + ", ".join(parameter_names(name))
         )
-    if name == "drucker_prager" and params["dilatancy_angle"] > params["friction_angle"]:
-        raise ConfigError(
-            f"scene: material.parameters.dilatancy_angle = {params['dilatancy_angle']} exceeds "
-            f"friction_angle = {params['friction_angle']}; allowed: 0 <= dilatancy_angle <= friction_angle"
-        )
-    if name == "simsand":
-        lo, hi, e0 = params["void_ratio_lower"], params["void_ratio_upper"], params["initial_void_ratio"]
-        if not lo < hi:
-            raise ConfigError(f"scene: material.parameters.void_ratio_lower = {lo} must be < void_ratio_upper = {hi}")
-        if not lo <= e0 <= hi:
-            raise ConfigError(
-                f"scene: material.parameters.initial_void_ratio = {e0} outside the bounds [{lo}, {hi}]"
-            )
-        if density is None:
-            density = mat.get("specific_gravity", 2.65) * WATER_DENSITY / (1.0 + e0)
+    build_model(name, params)  # the model's own checks across its parameters
+    if density is None and "initial_void_ratio" in params:  # a sand: the density from G_s and e0
+        density = mat.get("specific_gravity", 2.65) * WATER_DENSITY / (1.0 + params["initial_void_ratio"])
     if density is None:
         raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
     return {"name": name, "density": float(density), "parameters": params}
 
 
-def critical_friction_angle(model: dict) -> float:
-    """The friction angle (deg) that sets the default wall friction tan(phi/2)."""
-    params = model["parameters"]
-    if model["name"] == "simsand":
-        return params["friction_angle_cs"]
-    if model["name"] == "drucker_prager":
-        return params["friction_angle"]
-    return 0.0
+def build_model(name: str, parameters: dict):
+    """The engine's model `name` with `parameters` (a complete set): its own checks raise a
+    ConfigError that names the key, the value and what is allowed."""
+    from . import _core
+
+    try:
+        return _core.Model({"name": name, **parameters})
+    except ValueError as exc:
+        raise ConfigError(f"scene: material.parameters.{exc}") from None
+
+
+def critical_friction_angle(material: dict) -> float:
+    """The friction angle (deg) at large strain of a resolved material, 0 without one: it sets
+    the templates' default wall friction tan(phi/2)."""
+    return build_model(material["name"], material["parameters"]).critical_friction_angle
+
+
+def at_rest_coefficient(material: dict) -> float:
+    """K0 of a resolved material at rest under its own weight (the model's: Jaky's 1 - sin(phi_c)
+    for a frictional model, nu / (1 - nu) for a linear elastic one)."""
+    return build_model(material["name"], material["parameters"]).at_rest_coefficient

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core, scene_extras, scenes
-from .config import ConfigError, load, scene_schema
-from .materials import resolve_material
+from .config import ConfigError, load, model_schemas, scene_schema
+from .materials import parameter_names, resolve_material
 
 
 @dataclass
@@ -119,10 +119,13 @@ def _refuse_ignored(raw: dict) -> None:
                               "(no friction law on that wall: it would be ignored); allowed: friction with condition "
                               "'coulomb'")
     material = raw.get("material", {})
-    if _set_away(material, "specific_gravity", "material") and (material.get("model") != "simsand" or "density" in material):
+    has_void_ratio = "initial_void_ratio" in parameter_names(material.get("model", ""))
+    if _set_away(material, "specific_gravity", "material") and (not has_void_ratio or "density" in material):
         raise ConfigError(f"scene: material.specific_gravity = {material['specific_gravity']} would be ignored (it sets "
-                          "the density of a simsand material from e0 when material.density is not given); allowed: "
-                          "one of density and specific_gravity, specific_gravity with model 'simsand'")
+                          "the density of a sand from e0 when material.density is not given); allowed: one of "
+                          "density and specific_gravity, specific_gravity with a model that has an "
+                          "initial_void_ratio (" + ", ".join(m for m in model_schemas() if "initial_void_ratio"
+                                                             in parameter_names(m)) + ")")
     if _set_away(raw.get("column", {}), "slab_thickness", "column") and int(raw.get("dimension", 2)) != 3:
         raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
                           "ignored); allowed: slab_thickness with dimension: 3")

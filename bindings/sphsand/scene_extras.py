@@ -21,13 +21,9 @@ AXES = {"x": (0, 1.0), "-x": (0, -1.0), "y": (1, 1.0), "-y": (1, -1.0)}
 
 
 def k0_default(material: dict) -> float:
-    """Jaky's K0 = 1 - sin(phi_c) of a frictional model, nu / (1 - nu) of a linear elastic one
-    (`material`: a resolved material, sphsand.materials.resolve_material)."""
-    phi = materials.critical_friction_angle(material)
-    if phi > 0:
-        return 1.0 - math.sin(math.radians(phi))
-    nu = material["parameters"]["poisson_ratio"]
-    return nu / (1 - nu)
+    """The model's K0 at rest (`material`: a resolved material, sphsand.materials.resolve_material):
+    Jaky's 1 - sin(phi_c) of a frictional model, nu / (1 - nu) of a linear elastic one."""
+    return materials.at_rest_coefficient(material)
 
 
 def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float, k0: float) -> np.ndarray:

@@ -21,7 +21,8 @@ import xarray as xr
 import yaml
 
 from . import _core, __version__, checkpoint, io, richardson, runner
-from .config import ConfigError, fill_defaults, read_yaml, validate
+from .config import ConfigError, fill_defaults, model_schemas, read_yaml, validate
+from .materials import parameter_names
 from .resolve import resolve
 from .lube import lube_height, lube_runout
 
@@ -109,7 +110,7 @@ def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> 
         channel = scene.setdefault("channel", {})
         channel["height"] = float(a) * float(channel.get("length", 0.2))
     mat = scene.setdefault("material", {})
-    if mat.get("model") == "simsand":
+    if "initial_void_ratio" in parameter_names(mat.get("model", "")):
         mat.setdefault("parameters", {})["initial_void_ratio"] = float(e0)
     return scene
 
@@ -205,9 +206,11 @@ def load_study(source, schema: str | Path | None = None) -> dict:
         raise ConfigError(f"study: scene.scene = {template!r}; allowed: 'column' or 'channel' (a study varies "
                           "the template's aspect ratio; a custom scene has none)")
     model = study["scene"].get("material", {}).get("model")
-    if model != "simsand":
+    if "initial_void_ratio" not in parameter_names(model or ""):
+        sands = [m for m in model_schemas() if "initial_void_ratio" in parameter_names(m)]
         raise ConfigError(f"study: scene.material.model = {model!r} with grid.e0 = {study['grid']['e0']}; allowed: "
-                          "'simsand' (the grid's e0 is SIMSAND's initial void ratio; no other model has one)")
+                          + ", ".join(map(repr, sands)) + " (the grid's e0 is a model's initial void ratio, "
+                          f"initial_void_ratio; {model!r} has none)")
     if "resolution" in study:  # the ladder's rungs become the study's variants, coarse first
         generated = _ladder_variants(study)
         if study.get("variants", generated) != generated:

@@ -10,31 +10,35 @@
 
 namespace sphsand {
 
-namespace {
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(what);
-}
-}  // namespace
 
 Simsand::Simsand(const SimsandParams& p) : p_(p) {
-  require(p.bulk_modulus_ref > 0, "bulk_modulus_ref must be > 0");
-  require(p.poisson_ratio > -1 && p.poisson_ratio < 0.5, "poisson_ratio must be in (-1, 0.5)");
-  require(p.elastic_exponent >= 0 && p.elastic_exponent < 1, "elastic_exponent must be in [0, 1)");
-  require(p.friction_angle_cs > 0 && p.friction_angle_cs < 60, "friction_angle_cs must be in (0, 60)");
-  require(p.void_ratio_ref > 0 && p.void_ratio_ref < 2.97, "void_ratio_ref must be in (0, 2.97)");
-  require(p.csl_lambda >= 0 && p.csl_xi > 0, "csl_lambda >= 0 and csl_xi > 0 required");
-  require(p.dilatancy_constant > 0 && p.hardening_constant > 0,
-          "dilatancy_constant and hardening_constant must be > 0");
-  require(p.interlocking_peak >= 0 && p.interlocking_pt >= 0, "interlocking exponents must be >= 0");
-  require(p.atmospheric_pressure > 0 && p.min_pressure > 0, "pressures must be > 0");
-  require(p.void_ratio_lower > 0 && p.void_ratio_lower < p.void_ratio_upper &&
-              p.void_ratio_upper < 2.97,
-          "void ratio bounds must satisfy 0 < lower < upper < 2.97");
-  require(p.initial_void_ratio >= p.void_ratio_lower && p.initial_void_ratio <= p.void_ratio_upper,
-          "initial_void_ratio outside the void ratio bounds");
-  require(p.tension_cutoff >= 0, "tension_cutoff must be >= 0");
-  require(p.yield_tolerance > 0 && p.max_substep_strain > 0 && p.max_iterations > 0,
-          "tolerances must be > 0");
+  require_parameter(p.bulk_modulus_ref > 0, "bulk_modulus_ref", p.bulk_modulus_ref, "> 0");
+  require_parameter(p.poisson_ratio > -1 && p.poisson_ratio < 0.5, "poisson_ratio", p.poisson_ratio, "in (-1, 0.5)");
+  require_parameter(p.elastic_exponent >= 0 && p.elastic_exponent < 1, "elastic_exponent", p.elastic_exponent,
+                    "in [0, 1)");
+  require_parameter(p.friction_angle_cs > 0 && p.friction_angle_cs < 60, "friction_angle_cs", p.friction_angle_cs,
+                    "in (0, 60) degrees");
+  require_parameter(p.void_ratio_ref > 0 && p.void_ratio_ref < 2.97, "void_ratio_ref", p.void_ratio_ref,
+                    "in (0, 2.97)");
+  require_parameter(p.csl_lambda >= 0, "csl_lambda", p.csl_lambda, ">= 0");
+  require_parameter(p.csl_xi > 0, "csl_xi", p.csl_xi, "> 0");
+  require_parameter(p.dilatancy_constant > 0, "dilatancy_constant", p.dilatancy_constant, "> 0");
+  require_parameter(p.hardening_constant > 0, "hardening_constant", p.hardening_constant, "> 0");
+  require_parameter(p.interlocking_peak >= 0, "interlocking_peak", p.interlocking_peak, ">= 0");
+  require_parameter(p.interlocking_pt >= 0, "interlocking_pt", p.interlocking_pt, ">= 0");
+  require_parameter(p.atmospheric_pressure > 0, "atmospheric_pressure", p.atmospheric_pressure, "> 0 Pa");
+  require_parameter(p.min_pressure > 0, "min_pressure", p.min_pressure, "> 0 Pa");
+  require_parameter(p.void_ratio_lower > 0 && p.void_ratio_lower < p.void_ratio_upper, "void_ratio_lower",
+                    p.void_ratio_lower, "in (0, void_ratio_upper = " + parameter_text(p.void_ratio_upper) + ")");
+  require_parameter(p.void_ratio_upper < 2.97, "void_ratio_upper", p.void_ratio_upper, "< 2.97");
+  require_parameter(p.initial_void_ratio >= p.void_ratio_lower && p.initial_void_ratio <= p.void_ratio_upper,
+                    "initial_void_ratio", p.initial_void_ratio,
+                    "within the void ratio bounds [" + parameter_text(p.void_ratio_lower) + ", " +
+                        parameter_text(p.void_ratio_upper) + "]");
+  require_parameter(p.tension_cutoff >= 0, "tension_cutoff", p.tension_cutoff, ">= 0 Pa");
+  require_parameter(p.yield_tolerance > 0, "yield_tolerance", p.yield_tolerance, "> 0");
+  require_parameter(p.max_substep_strain > 0, "max_substep_strain", p.max_substep_strain, "> 0");
+  require_parameter(p.max_iterations > 0, "max_iterations", p.max_iterations, "> 0");
   tan_mu_ = std::tan(p.friction_angle_cs * kPi / 180.0);
   square_root_stiffness_ = (p.elastic_exponent == 0.5);
   inv_atmospheric_ = 1.0 / p.atmospheric_pressure;

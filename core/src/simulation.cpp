@@ -1,6 +1,9 @@
 // Simulation<D>: construction, the step, the time step, the guards and the advance loop (see
-// simulation.hpp); the pair loops of one step are in simulation_rates.cpp, the walls' physics in
-// simulation_walls.cpp.
+// simulation.hpp). The methods of one step, a file each: the momentum equation
+// (simulation_momentum.cpp) with the artificial stress (simulation_artificial_stress.cpp), the
+// velocity gradient and continuity (simulation_velocity_gradient.cpp), the walls' physics
+// (simulation_walls.cpp); the stress update is continuity and the Jaumann rotation
+// (objective_step.hpp) followed by the model's update (models/).
 #include "sphsand/simulation.hpp"
 
 #include <chrono>
@@ -278,6 +281,19 @@ void Simulation<D>::book_energy(const std::array<double, 6>& power, Real kick) {
   ledger_.contact += reduce_sums<1>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1>& acc) {
     acc[0] += contact_loss_[i];
   })[0];
+}
+
+template <int D>
+void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
+  // continuity and the Jaumann rotation (objective_step.hpp), the constitutive update and the
+  // wave speed at the new state, particle by particle in one pass
+  ObjectiveStep<D> objective;
+  objective.velocity_gradient = L.data();
+  objective.dt = dt_;
+  objective.density = p_.density.data();
+  objective.density_rate = density_rate_.data();
+  model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data(),
+                   stress_schedule_);
 }
 
 template <int D>

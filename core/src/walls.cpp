@@ -1,4 +1,4 @@
-// Wall geometry (see walls.hpp); the per-step fill lives with the integrator (simulation_rates.cpp).
+// Wall geometry (see walls.hpp); the per-step fill lives with the integrator (simulation_walls.cpp).
 #include "sphsand/walls.hpp"
 
 #include <cmath>

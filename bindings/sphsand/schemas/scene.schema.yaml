@@ -64,7 +64,7 @@ $defs:
     required: [model]
     properties:
       model:
-        enum: [linear_elastic, drucker_prager, simsand]
+        enum: []  # config.scene_schema(): the names of schemas/models/*.yaml
         description: "constitutive model"
       set:
         type: string
@@ -75,58 +75,10 @@ $defs:
         type: number
         minimum: 100
         maximum: 20000
-        description: "initial density (kg/m^3); for simsand default specific_gravity * 1000 / (1 + e0)"
+        description: "initial density (kg/m^3); for a model with an initial void ratio e0 (simsand) default specific_gravity * 1000 / (1 + e0)"
       specific_gravity: {unit: "-", type: number, minimum: 1.5, maximum: 4.0, default: 2.65, description: "G_s of the grains"}
       parameters: {type: object, default: {}, description: "model parameters (see the model's block)"}
-    allOf:
-      - if: {properties: {model: {const: linear_elastic}}}
-        then: {properties: {parameters: {$ref: "#/$defs/linear_elastic"}}}
-      - if: {properties: {model: {const: drucker_prager}}}
-        then: {properties: {parameters: {$ref: "#/$defs/drucker_prager"}}}
-      - if: {properties: {model: {const: simsand}}}
-        then: {properties: {parameters: {$ref: "#/$defs/simsand"}}}
-
-  linear_elastic:
-    type: object
-    additionalProperties: false
-    properties:
-      youngs_modulus: {unit: "Pa", type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
-      poisson_ratio: {unit: "-", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
-
-  drucker_prager:
-    type: object
-    additionalProperties: false
-    properties:
-      youngs_modulus: {unit: "Pa", type: number, exclusiveMinimum: 0, maximum: 1.0e12, description: "E (Pa)"}
-      poisson_ratio: {unit: "-", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu (-)"}
-      friction_angle: {unit: "deg", type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "friction angle phi"}
-      dilatancy_angle: {unit: "deg", type: number, minimum: 0, exclusiveMaximum: 90, default: 0, description: "dilatancy angle psi, at most phi"}
-      cohesion: {unit: "Pa", type: number, minimum: 0, default: 0, description: "cohesion c"}
-
-  simsand:
-    type: object
-    additionalProperties: false
-    properties:
-      bulk_modulus_ref: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "reference bulk modulus K0: K = K0 p_at (2.97 - e)^2 / (1 + e) (p'/p_at)^n (Yin et al. 2018, Table 1)"}
-      poisson_ratio: {unit: "-", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio nu, G from K"}
-      elastic_exponent: {unit: "-", type: number, minimum: 0, exclusiveMaximum: 1, description: "elastic exponent n of the pressure dependence of K and G"}
-      friction_angle_cs: {unit: "deg", type: number, exclusiveMinimum: 0, exclusiveMaximum: 60, description: "critical-state friction angle phi_mu (= phi_c)"}
-      void_ratio_ref: {unit: "-", type: number, exclusiveMinimum: 0, exclusiveMaximum: 2.97, description: "reference void ratio e_ref of the critical-state line e_c = e_ref - lambda (p'/p_at)^xi"}
-      csl_lambda: {unit: "-", type: number, minimum: 0, maximum: 1, description: "slope lambda of the critical-state line"}
-      csl_xi: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2, description: "exponent xi of the critical-state line"}
-      dilatancy_constant: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 10, description: "dilatancy constant A_d of the flow rule dg/dp' = A_d (M_pt - q/p')"}
-      hardening_constant: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1, description: "plastic modulus constant k_p of the hardening H = M_p eps_d^p / (k_p + eps_d^p)"}
-      interlocking_peak: {unit: "-", type: number, minimum: 0, maximum: 20, description: "interlocking exponent n_p of the peak friction tan phi_p = (e_c/e)^n_p tan phi_mu"}
-      interlocking_pt: {unit: "-", type: number, minimum: 0, maximum: 20, description: "interlocking exponent n_d of the phase-transformation friction tan phi_pt = (e/e_c)^n_d tan phi_mu"}
-      atmospheric_pressure: {unit: "Pa", type: number, minimum: 1.0e4, maximum: 1.0e6, description: "atmospheric pressure p_at, the reference pressure"}
-      initial_void_ratio: {unit: "-", type: number, exclusiveMinimum: 0.3, exclusiveMaximum: 2, description: "initial void ratio e0 (a study's grid sets it)"}
-      min_pressure: {unit: "Pa", type: number, exclusiveMinimum: 0, maximum: 1.0e5, description: "stiffness floor p_min (Pa)"}
-      tension_cutoff: {unit: "Pa", type: number, minimum: 0, maximum: 1.0e5, description: "apex p_t (Pa)"}
-      void_ratio_lower: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or above this (-)"}
-      void_ratio_upper: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2.9, description: "the void ratio is kept at or below this (-)"}
-      yield_tolerance: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "convergence of the return mapping: |f| below this times max(p', p_min) (-)"}
-      max_substep_strain: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 0.1, description: "a step's strain increment is split into sub-steps of at most this per component (-)"}
-      max_iterations: {unit: "count", type: integer, minimum: 1, maximum: 1000, description: "iterations of the cutting-plane fallback return (the Newton return stops at 12 and hands over to it)"}
+    allOf: []  # config.scene_schema(): each model's parameters checked against its entry
 
   body:
     type: object

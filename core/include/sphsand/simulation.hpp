@@ -10,7 +10,7 @@
 // Velocity gradient: L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij.
 // Kernel-gradient correction (Bonet & Lok 1999), optional: C_i = M_i^{-1} with
 // M_i = sum_j (m_j/rho_j) grad_i W_ij (x) (x_j - x_i); then L_i uses C_i grad_i W_ij (exact for
-// linear fields); the momentum equation keeps the plain kernel gradient (simulation_rates.cpp,
+// linear fields); the momentum equation keeps the plain kernel gradient (simulation_momentum.cpp,
 // compute_forces, says why).
 #pragma once
 

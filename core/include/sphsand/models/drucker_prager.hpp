@@ -21,24 +21,35 @@
 namespace sphsand {
 
 struct DruckerPragerParams {
+  static constexpr const char* kName = "drucker_prager";
   Real youngs_modulus = 0;   ///< Pa
   Real poisson_ratio = 0;    ///< -
   Real friction_angle = 0;   ///< degrees
   Real dilatancy_angle = 0;  ///< degrees
   Real cohesion = 0;         ///< Pa
+  template <class F>
+  static void for_each_parameter(F&& f) {
+    f("youngs_modulus", &DruckerPragerParams::youngs_modulus);
+    f("poisson_ratio", &DruckerPragerParams::poisson_ratio);
+    f("friction_angle", &DruckerPragerParams::friction_angle);
+    f("dilatancy_angle", &DruckerPragerParams::dilatancy_angle);
+    f("cohesion", &DruckerPragerParams::cohesion);
+  }
 };
 
 class DruckerPrager final : public ModelBase<DruckerPrager> {
  public:
-  explicit DruckerPrager(const DruckerPragerParams& p) {
-    if (!(p.youngs_modulus > 0)) throw std::invalid_argument("youngs_modulus must be > 0");
-    if (!(p.poisson_ratio > -1 && p.poisson_ratio < 0.5))
-      throw std::invalid_argument("poisson_ratio must be in (-1, 0.5)");
-    if (!(p.friction_angle > 0 && p.friction_angle < 90))
-      throw std::invalid_argument("friction_angle must be in (0, 90) degrees");
-    if (!(p.dilatancy_angle >= 0 && p.dilatancy_angle <= p.friction_angle))
-      throw std::invalid_argument("dilatancy_angle must be in [0, friction_angle]");
-    if (!(p.cohesion >= 0)) throw std::invalid_argument("cohesion must be >= 0");
+  using Params = DruckerPragerParams;
+  explicit DruckerPrager(const DruckerPragerParams& p) : friction_angle_(p.friction_angle) {
+    require_parameter(p.youngs_modulus > 0, "youngs_modulus", p.youngs_modulus, "> 0");
+    require_parameter(p.poisson_ratio > -1 && p.poisson_ratio < 0.5, "poisson_ratio", p.poisson_ratio,
+                      "in (-1, 0.5)");
+    require_parameter(p.friction_angle > 0 && p.friction_angle < 90, "friction_angle", p.friction_angle,
+                      "in (0, 90) degrees");
+    require_parameter(p.dilatancy_angle >= 0 && p.dilatancy_angle <= p.friction_angle, "dilatancy_angle",
+                      p.dilatancy_angle,
+                      "in [0, friction_angle = " + parameter_text(p.friction_angle) + "] degrees");
+    require_parameter(p.cohesion >= 0, "cohesion", p.cohesion, ">= 0");
     bulk_ = p.youngs_modulus / (3.0 * (1.0 - 2.0 * p.poisson_ratio));
     shear_ = p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio));
     const Real tf = std::tan(p.friction_angle * kPi / 180.0);
@@ -47,9 +58,12 @@ class DruckerPrager final : public ModelBase<DruckerPrager> {
     alpha_psi_ = tp / std::sqrt(9.0 + 12.0 * tp * tp);
     k_c_ = 3.0 * p.cohesion / std::sqrt(9.0 + 12.0 * tf * tf);
   }
-  std::string name() const override { return "drucker_prager"; }
+  std::string name() const override { return Params::kName; }
   std::vector<std::string> state_names() const override { return {"deviatoric_plastic_strain"}; }
   State initial_state(const Voigt6&, Real) const override { return State{}; }
+  Real critical_friction_angle() const override { return friction_angle_; }
+  /// Jaky's 1 - sin(phi)
+  Real at_rest_coefficient() const override { return 1.0 - std::sin(friction_angle_ * (kPi / 180.0)); }
 
   void update_point(Voigt6& stress, const Voigt6& de, State& state) const {
     stress += 2.0 * shear_ * deviator(de) + bulk_ * trace(de) * identity_voigt();
@@ -79,7 +93,7 @@ class DruckerPrager final : public ModelBase<DruckerPrager> {
   Real k_c() const { return k_c_; }
 
  private:
-  Real bulk_ = 0, shear_ = 0, alpha_phi_ = 0, alpha_psi_ = 0, k_c_ = 0;
+  Real friction_angle_ = 0, bulk_ = 0, shear_ = 0, alpha_phi_ = 0, alpha_psi_ = 0, k_c_ = 0;
 };
 
 }  // namespace sphsand

@@ -12,6 +12,18 @@
 // A model class derives from ModelBase<Model> and writes non-virtual `update_point` and
 // `wave_speed_point`; ModelBase provides the batch loops so that the per-particle call is
 // inlined (no virtual dispatch inside the loop) and the loop runs through parallel.hpp's helpers.
+//
+// Adding a model (docs/models.md):
+//   - one header here, models/<name>.hpp, with the parameter struct (kName = "<name>", the
+//     members and for_each_parameter listing them by their schema names) and the class
+//     <Name> (the CamelCase of <name>) deriving from ModelBase<Name>, with `using Params`,
+//     a constructor that checks its parameters (require_parameter), name(), state_names(),
+//     initial_state(), critical_friction_angle(), at_rest_coefficient(), update_point() and
+//     wave_speed_point(); longer implementations may go to core/src/<name>*.cpp;
+//   - its schema entry, bindings/sphsand/schemas/models/<name>.yaml: each parameter with its
+//     type, range, unit, description and (if it has one) its default.
+// The build lists the headers of this directory (the registry is generated from them) and the
+// Python layer reads the schema entries; a test checks that the two name the same parameters.
 // The engine's step uses step_all, a block of kBalanceBlock particles at a time: for each the
 // integrator's ObjectiveStep (continuity and the Jaumann rotation, objective_step.hpp), then the
 // model's update_block (by default update_point for each point; SIMSAND interleaves the
@@ -20,6 +32,8 @@
 #pragma once
 
 #include <memory>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +42,22 @@
 #include "sphsand/types.hpp"
 
 namespace sphsand {
+
+/// A parameter's value as the messages print it (shortest of the usual forms: 23, 0.95, 1e-09)
+inline std::string parameter_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+/// A model's check of one parameter: the message names the key, the value and what is allowed
+/// (the Python layer prefixes the scene path, material.parameters).
+inline void require_parameter(bool ok, const char* key, double value, const std::string& allowed) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << key << " = " << value << "; allowed: " << allowed;
+  throw std::invalid_argument(msg.str());
+}
 
 class ConstitutiveModel {
  public:
@@ -39,6 +69,12 @@ class ConstitutiveModel {
   virtual State initial_state(const Voigt6& stress, Real density) const = 0;
   /// One strain-driven increment at a single material point.
   virtual void update(Voigt6& stress, const Voigt6& strain_increment, State& state) const = 0;
+  /// The friction angle (degrees) of the material at large strain, 0 for a model without one;
+  /// the templates' plates take tan(phi / 2) as their default Coulomb friction.
+  virtual Real critical_friction_angle() const = 0;
+  /// K0 = sigma_h / sigma_v of the material at rest under its own weight (the templates'
+  /// geostatic state): Jaky's 1 - sin(phi) for a frictional model, nu / (1 - nu) for an elastic one.
+  virtual Real at_rest_coefficient() const = 0;
   /// Current P-wave speed sqrt((K + 4G/3)/rho) for the time-step criterion.
   virtual Real wave_speed(const Voigt6& stress, const State& state, Real density) const = 0;
   /// update() for n points, as the stress step hands them over (a block at a time); the result

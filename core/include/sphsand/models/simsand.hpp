@@ -27,6 +27,7 @@
 // State: [void_ratio, deviatoric_plastic_strain].
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,26 +38,51 @@ namespace sphsand {
 struct LodeStrength;  // simsand_strength.hpp
 
 struct SimsandParams {
-  Real bulk_modulus_ref = 130;       ///< K0, dimensionless
-  Real poisson_ratio = 0.2;          ///< nu
-  Real elastic_exponent = 0.5;       ///< n
-  Real friction_angle_cs = 31.5;     ///< phi_mu, degrees
-  Real void_ratio_ref = 0.977;       ///< e_ref
-  Real csl_lambda = 0.0596;          ///< lambda
-  Real csl_xi = 0.365;               ///< xi
-  Real dilatancy_constant = 0.7;     ///< A_d
-  Real hardening_constant = 0.0044;  ///< k_p
-  Real interlocking_peak = 2.4;      ///< n_p
-  Real interlocking_pt = 2.9;        ///< n_d
-  Real atmospheric_pressure = 101.3e3;  ///< p_at, Pa (Yin et al. 2018, Table 1 note)
-  Real initial_void_ratio = 0.95;    ///< e0
-  Real min_pressure = 100.0;         ///< p_min, Pa: stiffness floor
-  Real tension_cutoff = 0.0;         ///< p_t, Pa: apex of the tension cut-off
-  Real void_ratio_lower = 0.3;
-  Real void_ratio_upper = 1.6;
-  Real yield_tolerance = 1e-9;       ///< on f / max(p', p_min)
-  Real max_substep_strain = 1e-4;    ///< largest strain-increment component per sub-step
-  int max_iterations = 50;
+  static constexpr const char* kName = "simsand";
+  // no defaults here: every value comes from the schema entry (schemas/models/simsand.yaml)
+  Real bulk_modulus_ref = 0;      ///< K0, dimensionless
+  Real poisson_ratio = 0;         ///< nu
+  Real elastic_exponent = 0;      ///< n
+  Real friction_angle_cs = 0;     ///< phi_mu, degrees
+  Real void_ratio_ref = 0;        ///< e_ref
+  Real csl_lambda = 0;            ///< lambda
+  Real csl_xi = 0;                ///< xi
+  Real dilatancy_constant = 0;    ///< A_d
+  Real hardening_constant = 0;    ///< k_p
+  Real interlocking_peak = 0;     ///< n_p
+  Real interlocking_pt = 0;       ///< n_d
+  Real atmospheric_pressure = 0;  ///< p_at, Pa (Yin et al. 2018, Table 1 note)
+  Real initial_void_ratio = 0;    ///< e0
+  Real min_pressure = 0;          ///< p_min, Pa: stiffness floor
+  Real tension_cutoff = 0;        ///< p_t, Pa: apex of the tension cut-off
+  Real void_ratio_lower = 0;
+  Real void_ratio_upper = 0;
+  Real yield_tolerance = 0;       ///< on f / max(p', p_min)
+  Real max_substep_strain = 0;    ///< largest strain-increment component per sub-step
+  int max_iterations = 0;
+  template <class F>
+  static void for_each_parameter(F&& f) {
+    f("bulk_modulus_ref", &SimsandParams::bulk_modulus_ref);
+    f("poisson_ratio", &SimsandParams::poisson_ratio);
+    f("elastic_exponent", &SimsandParams::elastic_exponent);
+    f("friction_angle_cs", &SimsandParams::friction_angle_cs);
+    f("void_ratio_ref", &SimsandParams::void_ratio_ref);
+    f("csl_lambda", &SimsandParams::csl_lambda);
+    f("csl_xi", &SimsandParams::csl_xi);
+    f("dilatancy_constant", &SimsandParams::dilatancy_constant);
+    f("hardening_constant", &SimsandParams::hardening_constant);
+    f("interlocking_peak", &SimsandParams::interlocking_peak);
+    f("interlocking_pt", &SimsandParams::interlocking_pt);
+    f("atmospheric_pressure", &SimsandParams::atmospheric_pressure);
+    f("initial_void_ratio", &SimsandParams::initial_void_ratio);
+    f("min_pressure", &SimsandParams::min_pressure);
+    f("tension_cutoff", &SimsandParams::tension_cutoff);
+    f("void_ratio_lower", &SimsandParams::void_ratio_lower);
+    f("void_ratio_upper", &SimsandParams::void_ratio_upper);
+    f("yield_tolerance", &SimsandParams::yield_tolerance);
+    f("max_substep_strain", &SimsandParams::max_substep_strain);
+    f("max_iterations", &SimsandParams::max_iterations);
+  }
 };
 
 /// Quantities of the model at one state, in the soil-mechanics convention, for tests and driver.
@@ -70,8 +96,14 @@ struct SimsandPoint {
 
 class Simsand final : public ModelBase<Simsand> {
  public:
+  using Params = SimsandParams;
   explicit Simsand(const SimsandParams& p);
-  std::string name() const override { return "simsand"; }
+  std::string name() const override { return Params::kName; }
+  Real critical_friction_angle() const override { return p_.friction_angle_cs; }
+  /// Jaky's 1 - sin(phi_c)
+  Real at_rest_coefficient() const override {
+    return 1.0 - std::sin(p_.friction_angle_cs * (kPi / 180.0));
+  }
   std::vector<std::string> state_names() const override {
     return {"void_ratio", "deviatoric_plastic_strain"};
   }

@@ -1,36 +1,16 @@
-// Simulation<D>: what one step computes between the neighbour search and the drift (see
-// simulation.hpp): the artificial stress
-// (Gray, Monaghan & Swift 2001), the momentum equation's pair sums with the artificial viscosity
-// (Bui et al. 2008, Eq. 37) and wall friction, the corrected velocity gradient (Bonet & Lok 1999)
-// with the SPH continuity rate, and the density and stress update. Every loop gathers onto
-// particle i, so the result does not depend on the thread count.
+// Simulation<D>::compute_forces: the SPH momentum equation of Bui et al. (2008), Eq. 37:
+// dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 + Pi_ij I + f_ij^n (R_i + R_j)) . grad_i W_ij + g, with Monaghan's artificial viscosity Pi_ij
+// (Monaghan 1992) and the artificial stress R (simulation_artificial_stress.cpp); a wall dummy's
+// pair adds the Coulomb friction its wall carries (simulation_walls.cpp). The powers of each term
+// are booked per particle for the energy ledger. Gather style: each i writes only its own rows.
 #include "sphsand/simulation.hpp"
 
 #include <cmath>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 #include "sphsand/parallel.hpp"
 #include "sphsand/tensor.hpp"
 
 namespace sphsand {
-
-template <int D>
-void Simulation<D>::compute_artificial_stress() {
-  artificial_.setZero(p_.n_total, D * D);
-  const Real eps = spec_.numerics.artificial_stress_epsilon;
-  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
-    if (!active_[i]) return;
-    const Mat3 s = to_matrix(p_.sigma(i));
-    const Real rho2 = p_.density[i] * p_.density[i];
-    Eigen::SelfAdjointEigenSolver<MatD<D>> eig(s.template topLeftCorner<D, D>());
-    Vec<D> r = Vec<D>::Zero();
-    for (int a = 0; a < D; ++a) r[a] = eig.eigenvalues()[a] > 0 ? -eps * eig.eigenvalues()[a] / rho2 : 0;
-    const MatD<D> R = eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
-    Eigen::Map<MatD<D>>(artificial_.data() + D * D * i) = 0.5 * (R + R.transpose());
-  });
-}
 
 template <int D>
 void Simulation<D>::compute_forces() {
@@ -140,72 +120,6 @@ void Simulation<D>::force_loop() {
     power_wall_[i] = m * v_mean.dot(a_from_walls);
   });
 }
-
-template <int D>
-void Simulation<D>::compute_velocity_gradient(RowBlock<D * D>& L) {
-  L.setZero(p_.n_soil, D * D);
-  if (spec_.numerics.gradient_correction) velocity_gradient_loop<true>(L);
-  else velocity_gradient_loop<false>(L);
-}
-
-template <int D>
-template <bool Corrected>
-void Simulation<D>::velocity_gradient_loop(RowBlock<D * D>& L) {
-  using RowMat = Eigen::Matrix<Real, D, D, Eigen::RowMajor>;
-  const Real floor2 = spec_.numerics.correction_floor * spec_.numerics.correction_floor;
-  // V_j = m_j / rho_j once per particle, not a division in every pair
-  volume_.resize(p_.n_total);
-  for_each_particle(0, p_.n_total, [&](std::ptrdiff_t j) { volume_[j] = p_.mass[j] / p_.density[j]; });
-  density_rate_.resize(p_.n_soil);
-  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
-    const Vec<D> vi = p_.v(i);
-    const Vec<D> xi = p_.x(i);
-    MatD<D> raw = MatD<D>::Zero(), M = MatD<D>::Zero();
-    Real density_rate = 0;
-    for (std::int32_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
-      const std::int32_t j = pairs_.j[k];
-      const Real volume = volume_[j];
-      const Vec<D> dx = xi - p_.x(j);
-      const Vec<D> grad = pairs_.grad(k, dx);
-      const Vec<D> dv = p_.v(j) - vi;
-      raw += volume * dv * grad.transpose();
-      // the SPH continuity equation (Monaghan 1992; Bui et al. 2008):
-      // D rho_i / Dt = sum_j m_j (v_i - v_j) . grad_i W_ij (see objective_step.hpp)
-      density_rate -= p_.mass[j] * dv.dot(grad);
-      if constexpr (Corrected) M -= volume * grad * dx.transpose();
-    }
-    density_rate_[i] = density_rate;
-    if constexpr (Corrected) {
-      // Bonet & Lok (1999) correction C_i = M_i^-1, in the same pass over the pairs, applied
-      // only where the support is resolved in every direction: the smallest singular value of
-      // M at least numerics.correction_floor (M = I in the interior; 0.50 normal to a flat free
-      // surface and 0.25 at a right-angled corner, Wendland C2 at h/dx = 1.5). Elsewhere (spray,
-      // a thin front, a line of particles) M^-1 amplifies the velocity gradient by up to
-      // 1 / sigma_min while the momentum equation keeps the plain gradient: the two are no
-      // longer energy-dual and the flow gains energy (ejected front particles).
-      if (active_[i]) {
-        Eigen::SelfAdjointEigenSolver<MatD<D>> eig;
-        eig.computeDirect(M.transpose() * M, Eigen::EigenvaluesOnly);
-        if (eig.eigenvalues()[0] >= floor2) raw = raw * M.inverse().transpose();
-      }
-    }
-    Eigen::Map<RowMat>(L.data() + D * D * i) = raw;
-  });
-}
-
-template <int D>
-void Simulation<D>::update_density_and_stress(const RowBlock<D * D>& L) {
-  // continuity and the Jaumann rotation (objective_step.hpp), the constitutive update and the
-  // wave speed at the new state, particle by particle in one pass
-  ObjectiveStep<D> objective;
-  objective.velocity_gradient = L.data();
-  objective.dt = dt_;
-  objective.density = p_.density.data();
-  objective.density_rate = density_rate_.data();
-  model_->step_all(p_.n_soil, objective, p_.stress.data(), p_.state.data(), p_.wave_speed.data(),
-                   stress_schedule_);
-}
-
 
 template class Simulation<2>;
 template class Simulation<3>;
