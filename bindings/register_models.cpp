@@ -81,6 +81,16 @@ void register_models(py::module_& m) {
                             const std::vector<double>& state, double rho) {
         return mdl.wave_speed(stress, to_state(state), rho);
       })
+      .def("simsand_update_path", [](const ConstitutiveModel& mdl, const Voigt6& stress, const Voigt6& de,
+                                     const std::vector<double>& state) {
+        // update() of a SIMSAND point, with the integration path it took (engine convention)
+        Voigt6 s = stress;
+        State st = to_state(state);
+        const auto path = as_simsand(mdl).update_point_traced(s, de, st);
+        const char* name = path == Simsand::UpdatePath::direct ? "direct"
+                           : path == Simsand::UpdatePath::sub_stepped ? "sub_stepped" : "last_resort";
+        return py::make_tuple(s, from_state(st), name);
+      })
       // SIMSAND internals, soil-mechanics convention (compression positive)
       .def("simsand_evaluate", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
         const SimsandPoint r = as_simsand(mdl).evaluate(sig, e, ed);

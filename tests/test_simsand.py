@@ -247,3 +247,37 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
         else:
             kinds["elastic"] += 1
     assert min(kinds.values()) > 100, kinds
+
+
+def test_every_integration_path_is_reached_and_ends_on_the_yield_surface():
+    """update_point's three paths: the increment's own sub-steps; finer sub-steps after a
+    failed return; and, when no return converges even 64 times finer, the projection onto the
+    yield surface at fixed p' (reached here with a tolerance no return can meet and one
+    cutting-plane iteration). Each ends admissible (f <= 0 to round-off)."""
+    normal = element.model("toyoura", e0=0.9)
+    strict = element.model("toyoura", e0=0.9, parameters={"yield_tolerance": 1e-300, "max_iterations": 1})
+    p = 50e3
+    sig = np.array([p, p, p, 0.0, 0.0, 0.0])  # compression positive; isotropic, eps_d = 0: any shear yields
+    de = np.array([-2e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0])  # engine convention: axial compression
+    paths = {}
+    for name, mdl in (("normal", normal), ("strict", strict)):
+        stress, state, path = mdl.simsand_update_path(-sig, de, [0.9, 0.0, 0.0, 0.0])
+        out = mdl.simsand_evaluate(-np.asarray(stress), state[0], state[1])
+        assert abs(out["f"]) <= 1e-12 * out["p"], (name, out)
+        assert np.all(np.isfinite(stress)) and state[1] > 0
+        stress_plain, state_plain = mdl.update(-sig, de, [0.9, 0.0, 0.0, 0.0])  # the same as update()
+        assert np.array_equal(stress, stress_plain) and list(state) == list(state_plain)
+        paths[name] = path
+    assert paths == {"normal": "direct", "strict": "last_resort"}
+    # a low-pressure state whose return fails at the increment's own sub-steps (found by a
+    # random search: 10 of 20,000 random admissible increments) is sub-stepped finer
+    sig = np.array([2118.01298619129, 2330.2403411838945, 1510.7731718456066,
+                    -69.72354962151364, -28.994021254916532, -107.89130065420103])
+    de = np.array([0.00089803409980611, 0.00020904641326948445, -0.00016452891687297072,
+                   0.0006364064915544518, 0.00018709600512556651, -0.0009326063876005557])
+    e, eps_d = 0.9416615390019338, 0.2548480415816153
+    assert normal.simsand_evaluate(sig, e, eps_d)["f"] <= 0
+    stress, state, path = normal.simsand_update_path(-sig, de, [e, eps_d, 0.0, 0.0])
+    assert path == "sub_stepped"
+    out = normal.simsand_evaluate(-np.asarray(stress), state[0], state[1])
+    assert out["f"] <= 1e-8 * max(out["p"], 100.0)

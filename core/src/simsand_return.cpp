@@ -42,6 +42,11 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
 }
 
 void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const {
+  update_point_traced(stress, strain_increment, state);
+}
+
+Simsand::UpdatePath Simsand::update_point_traced(Voigt6& stress, const Voigt6& strain_increment,
+                                                 State& state) const {
   const Voigt6 sig0 = -stress;            // sigma' = -sigma: compression positive from here on
   const Voigt6 deps = -strain_increment;  // compression positive strain increment
   const Real largest = deps.cwiseAbs().maxCoeff();
@@ -63,9 +68,10 @@ void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State
       stress = -sig;
       state[0] = e;
       state[1] = eps_d;
-      return;
+      return !ok ? UpdatePath::last_resort : level > 0 ? UpdatePath::sub_stepped : UpdatePath::direct;
     }
   }
+  return UpdatePath::last_resort;  // not reached: the last level returns
 }
 
 }  // namespace sphsand

@@ -109,6 +109,12 @@ class Simsand final : public ModelBase<Simsand> {
   }
   State initial_state(const Voigt6& stress, Real density) const override;
   void update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const;
+  /// Which integration update_point took: the increment's own sub-steps (direct), four or more
+  /// times finer sub-steps after a failed return (sub_stepped), or none converged at 64 times
+  /// finer and the stress was projected onto the yield surface at fixed p' (last_resort).
+  enum class UpdatePath { direct, sub_stepped, last_resort };
+  /// update_point, telling the path (for the tests: every path has one that reaches it)
+  UpdatePath update_point_traced(Voigt6& stress, const Voigt6& strain_increment, State& state) const;
   /// update_point for n points, their returns interleaved (simsand_block.cpp); the same result.
   void update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
                     State* state) const;
