@@ -2,8 +2,8 @@
 
 Runs the bench's 2D SIMSAND column (a = 2, e0 = 0.95, about 2,500 particles; gate removed,
 collapsing) for a number of steps on each thread count asked for, and prints the SHA-256 of the
-engine's particle arrays (positions, velocities, stresses, densities, model state, wave speeds,
-in storage order) and of the energy ledger. Run it before and after a change: the same hashes
+engine's particle arrays (positions, velocities, stresses, densities, the model's state entries,
+wave speeds, in storage order) and of the energy ledger. Run it before and after a change: the same hashes
 mean the same bits; different hashes on 1 and 2 threads mean a loop whose result depends on the
 thread count.
 
@@ -33,7 +33,11 @@ def state_hash(particles: int, steps: int, threads: int) -> str:
         sim.step()
     h = hashlib.sha256()
     for name in FIELDS:
-        h.update(np.ascontiguousarray(getattr(sim.engine, name)).tobytes())
+        values = np.asarray(getattr(sim.engine, name))
+        if name == "state":  # the model's entries only: the hash does not depend on kMaxState
+            assert not values[:, len(sim.state_names):].any(), "a state column the model does not name is set"
+            values = values[:, : len(sim.state_names)]
+        h.update(np.ascontiguousarray(values).tobytes())
     h.update(repr(sorted(sim.ledger().items())).encode())
     return h.hexdigest()
 
