@@ -41,6 +41,8 @@ CASES = [
     ("contradictory set and model", mutate(["material", "model"], "simsand"), ["material.set", "bui2008_aluminium", "contradicts"]),
     ("dilatancy above friction", {**GOOD, "material": {"model": "drucker_prager", "set": "bui2008_aluminium", "parameters": {"dilatancy_angle": 30}}},
      ["dilatancy_angle", "30", "friction_angle"]),
+    ("a column without its aspect ratio", {"scene": "column", "spacing": 0.01, "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}}},
+     ["column.aspect_ratio", "missing", "a = hi / di"]),
     # keys that would change nothing are refused, not ignored
     ("artificial stress factor without it", {**GOOD, "numerics": {"artificial_stress_epsilon": 0.2}},
      ["numerics.artificial_stress_epsilon", "artificial_stress = false", "ignored"]),

@@ -85,6 +85,15 @@ def test_template_refuses_custom_only_blocks():
         resolve({**COLUMN, "probe": {"reference_length": 0.1}})
 
 
+def test_a_template_is_checked_before_it_is_expanded_also_as_a_custom_scene():
+    """One path for every scene: the checks of what is given run before the expansion, so
+    `as_custom` refuses what `resolve` refuses."""
+    scene = {**COLUMN, "numerics": {"time_step": 1e-6, "cfl": 0.3}}
+    for build in (as_custom, resolve):
+        with pytest.raises(ConfigError, match="numerics.time_step = 1e-06 .* contradicts numerics.cfl"):
+            build(scene)
+
+
 def test_a_material_set_of_ones_own_from_yaml(tmp_path, monkeypatch):
     """A named sand is data: a set file with the same keys as the built-in ones gives the same
     scene as the built-in set it copies; a bad set file is refused with its key."""

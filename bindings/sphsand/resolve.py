@@ -15,8 +15,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core, scene_extras, scenes
-from .config import ConfigError, load, model_schemas, scene_schema
-from .materials import parameter_names, resolve_material
+from .checks import BUILT
+from .config import ConfigError
+
 
 
 @dataclass
@@ -98,39 +99,6 @@ def _walls(config: dict, dim: int) -> list[dict]:
     return out
 
 
-def _set_away(block: dict, key: str, schema_block: str) -> bool:
-    """Whether `block` gives `key` a value other than the scene schema's default for it."""
-    default = scene_schema()["$defs"][schema_block]["properties"][key]["default"]
-    return block.get(key, default) != default
-
-
-def _refuse_ignored(raw: dict) -> None:
-    """Keys set away from their default where they would change nothing are refused, not ignored."""
-    numerics = raw.get("numerics", {})
-    for key, switch, on in (("artificial_stress_epsilon", "artificial_stress", False),
-                            ("artificial_stress_exponent", "artificial_stress", False),
-                            ("correction_floor", "gradient_correction", True)):
-        if _set_away(numerics, key, "numerics") and not numerics.get(switch, on):
-            raise ConfigError(f"scene: numerics.{key} = {numerics[key]} is given with numerics.{switch} = false (it "
-                              f"would be ignored); allowed: {key} with {switch}: true")
-    for k, wall in enumerate(raw.get("walls", [])):
-        if _set_away(wall, "friction", "wall") and wall.get("condition", "coulomb") != "coulomb":
-            raise ConfigError(f"scene: walls[{k}].friction = {wall['friction']} with condition = {wall['condition']!r} "
-                              "(no friction law on that wall: it would be ignored); allowed: friction with condition "
-                              "'coulomb'")
-    material = raw.get("material", {})
-    has_void_ratio = "initial_void_ratio" in parameter_names(material.get("model", ""))
-    if _set_away(material, "specific_gravity", "material") and (not has_void_ratio or "density" in material):
-        raise ConfigError(f"scene: material.specific_gravity = {material['specific_gravity']} would be ignored (it sets "
-                          "the density of a sand from e0 when material.density is not given); allowed: one of "
-                          "density and specific_gravity, specific_gravity with a model that has an "
-                          "initial_void_ratio (" + ", ".join(m for m in model_schemas() if "initial_void_ratio"
-                                                             in parameter_names(m)) + ")")
-    if _set_away(raw.get("column", {}), "slab_thickness", "column") and int(raw.get("dimension", 2)) != 3:
-        raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
-                          "ignored); allowed: slab_thickness with dimension: 3")
-
-
 def _inside(point, lower, upper, tol) -> bool:
     p = np.asarray(point)
     return bool(np.all(p >= np.asarray(lower) - tol) and np.all(p <= np.asarray(upper) + tol))
@@ -200,18 +168,11 @@ def _domain(config: dict, positions: np.ndarray, walls: list, dim: int) -> tuple
     return lower, upper
 
 
-def _engine_numerics(config: dict, raw: dict) -> dict:
-    """The numerics the engine takes: a fixed time step or the adaptive one's controls, not both;
-    without the Python-side keys."""
+def _engine_numerics(config: dict) -> dict:
+    """The numerics the engine takes (a fixed time step or the adaptive one's controls, the clash
+    refused by sphsand.checks), without the Python-side keys."""
     numerics = dict(config["numerics"])
-    given = raw.get("numerics", {}) if isinstance(raw.get("numerics"), dict) else {}
-    if numerics.get("time_step") is not None:
-        clash = [k for k in ("cfl", "force_factor", "max_dt") if k in given]
-        if clash:
-            raise ConfigError(f"scene: numerics.time_step = {numerics['time_step']} (a fixed step) contradicts "
-                              f"numerics.{clash[0]} = {given[clash[0]]} (a control of the adaptive step); "
-                              "allowed: one of the two")
-    else:
+    if numerics.get("time_step") is None:
         numerics.pop("time_step", None)
     for key in ("threads", "max_particles"):  # Python-side only
         numerics.pop(key, None)
@@ -227,17 +188,8 @@ def resolve(source) -> ResolvedScene:
     from .config import read_yaml
 
     raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
-    config = load(raw)
-    _refuse_ignored(raw)
-    material = resolve_material(config)
+    config, material = scenes.prepare(raw)
     template = config.get("scene", "custom") != "custom"
-    if template:
-        config = scenes.expand(config, raw, material)
-    else:
-        for block in ("column", "channel"):
-            if block in config:
-                raise ConfigError(f"scene: {block} block given with scene = 'custom' (it would be ignored); allowed: "
-                                  f"scene = {block!r} to use the template, or bodies, walls, geostatic_stress and probe")
     for key in ("spacing", "bodies"):
         if key not in config:
             raise ConfigError(f"scene: {key} is missing; a custom scene needs spacing, bodies and (optionally) walls")
@@ -248,7 +200,7 @@ def resolve(source) -> ResolvedScene:
     walls = _walls(config, dim)
     extras = scene_extras.build(config, positions, material, gravity)
     lower, upper = _domain(config, positions, walls, dim)
-    numerics = _engine_numerics(config, raw)
+    numerics = _engine_numerics(config)
     engine = {
         "spacing": dx, "density": material["density"], "gravity": gravity,
         "domain": {"lower": lower, "upper": upper},
@@ -265,7 +217,7 @@ def resolve(source) -> ResolvedScene:
     resolved["material"].pop("specific_gravity", None)  # the density it gave is recorded
     resolved["gravity"] = gravity
     if template:  # the template rebuilds these from the scene: keep the record's scene re-runnable
-        for key in scenes.BUILT:
+        for key in BUILT:
             resolved.pop(key, None)
     derived = {"domain": {"lower": lower, "upper": upper}, "walls": walls, "n_particles": int(len(positions)),
                "smoothing_length": numerics["h_over_dx"] * dx}

@@ -24,12 +24,10 @@ import math
 import numpy as np
 
 from . import materials
-from .config import ConfigError, fill_defaults, load, scene_schema
+from .checks import refuse_contradictions
+from .config import ConfigError, fill_defaults, scene_schema, validate
 from .lube import lube_runout
 from .scene_extras import k0_default
-
-#: the blocks a template writes itself (a scene with a template may not give them)
-BUILT = ("bodies", "walls", "domain", "geostatic_stress", "probe")
 
 
 def _friction_default(material: dict) -> float:
@@ -78,41 +76,49 @@ TEMPLATE_DEFAULTS = {
 }
 
 
-def _run_defaults(config: dict, raw: dict, tc: float) -> None:
-    run = config["run"]
-    given = raw.get("run", {})
-    schema = scene_schema()["$defs"]["run"]["properties"]
-    if "t_end" not in given:
-        run["t_end"] = T_END_TC * tc
-    if "output_interval" not in given:
-        run["output_interval"] = OUTPUT_INTERVAL_TC * tc
-    if "geostatic" not in given:
-        run["geostatic"] = fill_defaults({}, scene_schema(), schema["geostatic"])
-    if "rest" not in given:
-        run["rest"] = fill_defaults({"hold_time": REST_HOLD_TC * tc}, scene_schema(), schema["rest"])
+def _run_defaults(run: dict, tc: float) -> None:
+    """The template's run, where the scene does not give it: t_end, the output interval and the
+    rest hold in units of tc, and the geostatic stage (its keys' defaults are the schema's)."""
+    run.setdefault("t_end", T_END_TC * tc)
+    run.setdefault("output_interval", OUTPUT_INTERVAL_TC * tc)
+    run.setdefault("geostatic", {})
+    run.setdefault("rest", {"hold_time": REST_HOLD_TC * tc})
 
 
-def expand(config: dict, raw: dict, material: dict) -> dict:
-    """A column or channel template (`config` validated with defaults, `raw` as written,
-    `material` resolved) -> the scene as a custom one would write it: bodies, walls, domain,
-    geostatic_stress and probe, with the template's own block and run defaults."""
-    config = copy.deepcopy(config)
+def prepare(raw: dict) -> tuple[dict, dict]:
+    """A scene as written -> (the scene in custom form with every default, the resolved material).
+    In this order, once: the schema, the checks of what is given (sphsand.checks), the template's
+    expansion (it sets what the schema's defaults would not do), the schema's defaults."""
+    validate(raw)
+    refuse_contradictions(raw)
+    material = materials.resolve_material(raw)
+    if raw.get("scene", "custom") == "custom":
+        return fill_defaults(copy.deepcopy(raw)), material
+    expanded = expand(raw, material)
+    config = fill_defaults(expanded)
+    config[expanded["scene"]] = expanded[expanded["scene"]]  # the template's block as the template filled it
+    return config, material
+
+
+def expand(raw: dict, material: dict) -> dict:
+    """A column or channel template (`raw` as written, validated and checked; `material`
+    resolved) -> the scene as a custom one would write it: bodies, walls, domain,
+    geostatic_stress and probe, with the template's own block and run defaults (the other
+    defaults are filled afterwards, sphsand.scenes.prepare)."""
+    config = copy.deepcopy(raw)
     kind = config["scene"]
-    for key in BUILT:
-        if key in raw:
-            raise ConfigError(f"scene: {key} cannot be given with scene = {kind!r} (the template builds it); "
-                              "allowed: use scene = 'custom' to give bodies, walls, domain, geostatic_stress and probe")
     if "spacing" not in config:
         raise ConfigError(f"scene: spacing is missing; scene = {kind!r} needs the particle spacing (m)")
-    dim = int(config["dimension"])
+    dim = int(config.get("dimension", scene_schema()["properties"]["dimension"]["default"]))
     dx = float(config["spacing"])
     g = 9.81
     config["gravity"] = config.get("gravity", [0.0] * (dim - 1) + [-g])
     g = float(np.linalg.norm(config["gravity"]))
     mu_default = _friction_default(material)
     if kind == "column":
-        if "channel" in raw:
-            raise ConfigError("scene: channel block given with scene = 'column'; allowed: column")
+        if "aspect_ratio" not in config.get("column", {}):
+            raise ConfigError("scene: column.aspect_ratio is missing; scene = 'column' needs the column's "
+                              "aspect ratio a = hi / di (0 < a <= 20)")
         col = fill_defaults(config.get("column", {}), scene_schema(), scene_schema()["$defs"]["column"])
         config["column"] = col
         a, di = float(col["aspect_ratio"]), float(col["base_length"])
@@ -122,13 +128,8 @@ def expand(config: dict, raw: dict, material: dict) -> dict:
         base = _base(col, "column", mu_default)
         mu_wall = col.setdefault("wall_friction", mu_default)
         gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
-        if gate["mode"] == "remove" and "speed" in raw.get("column", {}).get("gate", {}):
-            raise ConfigError(f"scene: column.gate.speed = {col['gate']['speed']} contradicts column.gate.mode = "
-                              "'remove' (the gate is removed at once); allowed: speed with mode 'lift' or 'slide'")
         col["gate"] = {"mode": "remove"} if gate["mode"] == "remove" else gate
     else:
-        if "column" in raw:
-            raise ConfigError("scene: column block given with scene = 'channel'; allowed: channel")
         ch = fill_defaults(config.get("channel", {}), scene_schema(), scene_schema()["$defs"]["channel"])
         config["channel"] = ch
         length, height = float(ch["length"]), float(ch["height"])
@@ -189,7 +190,7 @@ def expand(config: dict, raw: dict, material: dict) -> dict:
     config["walls"] = walls
     config["domain"] = domain
     tc = math.sqrt(hi / g) if g > 0 else 1.0
-    _run_defaults(config, raw, tc)
+    _run_defaults(config.setdefault("run", {}), tc)
     config["geostatic_stress"] = {"surface": height, "k0": k0_default(material)}
     config["probe"] = {"origin": [0.0] * dim, "flow_axis": "x", "reference_length": di, "initial_height": hi}
     return config
@@ -198,9 +199,7 @@ def expand(config: dict, raw: dict, material: dict) -> dict:
 def as_custom(raw: dict) -> dict:
     """A column or channel scene (as written) as the custom scene it expands into (bodies, walls,
     domain, geostatic_stress and probe given explicitly): the same run, a starting point for one's own."""
-    config = load(raw)
-    material = materials.resolve_material(config)
-    expanded = expand(config, raw, material)
+    expanded, material = prepare(raw)
     custom = {k: v for k, v in expanded.items() if k not in ("column", "channel", "scene")}
     custom["walls"] = [{k: v for k, v in w.items() if k != "friction" or w["condition"] == "coulomb"}
                        for w in expanded["walls"]]
