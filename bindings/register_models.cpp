@@ -62,7 +62,8 @@ void register_models(py::module_& m) {
         const auto n = stress.shape(0);
         if (stress.ndim() != 2 || stress.shape(1) != 6 || de.ndim() != 2 || de.shape(0) != n ||
             de.shape(1) != 6 || state.ndim() != 2 || state.shape(0) != n || state.shape(1) > kMaxState)
-          throw py::value_error("update_many needs stress (n, 6), de (n, 6) and state (n, <= 4)");
+          throw py::value_error("update_many needs stress (n, 6), de (n, 6) and state (n, <= " +
+                                std::to_string(kMaxState) + ")");
         std::vector<Voigt6> s(n), d(n);
         std::vector<State> st(n, State{});
         for (py::ssize_t i = 0; i < n; ++i) {

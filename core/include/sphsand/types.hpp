@@ -40,8 +40,10 @@ using RowBlock = Eigen::Matrix<Real, Eigen::Dynamic, K, Eigen::RowMajor>;
 using Column = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
 using IndexColumn = Eigen::Matrix<std::int32_t, Eigen::Dynamic, 1>;
 
-/// Number of state variables a constitutive model may keep per particle.
-constexpr int kMaxState = 4;
+/// Number of state variables a constitutive model may keep per particle: room for a model with
+/// a tensorial state (hypoplasticity with the intergranular strain: e and six components), the
+/// cost measured in docs/performance.md.
+constexpr int kMaxState = 8;
 using State = std::array<Real, kMaxState>;
 
 constexpr Real kPi = 3.14159265358979323846;
