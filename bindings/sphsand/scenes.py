@@ -88,7 +88,8 @@ def _run_defaults(run: dict, tc: float) -> None:
 def prepare(raw: dict) -> tuple[dict, dict]:
     """A scene as written -> (the scene in custom form with every default, the resolved material).
     In this order, once: the schema, the checks of what is given (sphsand.checks), the template's
-    expansion (it sets what the schema's defaults would not do), the schema's defaults."""
+    expansion (it sets what the schema's defaults would not do), the schema's defaults, and the
+    schema again on the expanded scene."""
     validate(raw)
     refuse_contradictions(raw)
     material = materials.resolve_material(raw)
@@ -97,6 +98,7 @@ def prepare(raw: dict) -> tuple[dict, dict]:
     expanded = expand(raw, material)
     config = fill_defaults(expanded)
     config[expanded["scene"]] = expanded[expanded["scene"]]  # the template's block as the template filled it
+    validate(config)  # what the template wrote is a valid scene too
     return config, material
 
 
