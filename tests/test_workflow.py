@@ -62,6 +62,15 @@ def test_tiny_study_end_to_end(tiny_result):
     assert "fig11_final_runout_height.png" in html
 
 
+def test_a_second_invocation_reruns_no_simulation(tiny_result):
+    """A job depends on the scene, the engine's identity (a hash of the engine's sources and
+    build options, not the git revision: a documentation commit leaves it, test_faults) and its
+    inputs: invoked again with the same engine, the study reruns no simulation."""
+    tmp = tiny_result.parents[1]
+    r = snakemake("-n", "--configfile", str(tmp / "pytest_tiny.yaml"), workdir=tmp)
+    assert "simulate" not in r.stdout, r.stdout[-2000:]
+
+
 def test_combined_dataset_structure(tiny_result):
     with xr.open_dataset(tiny_result / "collapse.nc") as ds:
         assert dict(ds.sizes) == {"aspect_ratio": 2, "e0": 2, "t": 41}
