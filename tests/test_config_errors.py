@@ -44,6 +44,9 @@ CASES = [
     ("a column without its aspect ratio", {"scene": "column", "spacing": 0.01, "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}}},
      ["column.aspect_ratio", "missing", "a = hi / di"]),
     # keys that would change nothing are refused, not ignored
+    ("side walls in 2D", {"scene": "column", "spacing": 0.01, "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}},
+                          "column": {"aspect_ratio": 1.0, "side_walls": {"condition": "coulomb"}}},
+     ["column.side_walls", "2D", "dimension: 3"]),
     ("artificial stress factor without it", {**GOOD, "numerics": {"artificial_stress_epsilon": 0.2}},
      ["numerics.artificial_stress_epsilon", "artificial_stress = false", "ignored"]),
     ("correction floor without the correction", {**GOOD, "numerics": {"gradient_correction": False, "correction_floor": 0.1}},

@@ -251,3 +251,23 @@ def test_3d_slab_column_is_plane_strain():
                                                    run={"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.5}}))))
     assert abs(float(ds.runout_final) / float(plane.runout_final) - 1) < 0.2
     assert abs(float(ds.height_final) / float(plane.height_final) - 1) < 0.02
+
+
+def test_3d_slab_between_coulomb_side_walls_is_held_back_by_them():
+    """column.side_walls: coulomb turns the slab's symmetry planes into the side walls of a
+    quasi-2D experiment: the planes become Coulomb walls with the given friction, their friction
+    does work, and the slab runs out less than between symmetry planes."""
+    run = {"t_end": 0.1, "output_interval": 0.02, "geostatic": {"max_time": 0.5}}
+    results = {}
+    for condition in ("free_slip", "coulomb"):
+        scene = column(1.0, 0.02, simsand(0.95), dimension=3, run=run)
+        scene["column"]["slab_thickness"] = 0.04
+        scene["column"]["side_walls"] = {"condition": condition, **({"friction": 0.5} if condition == "coulomb" else {})}
+        resolved = resolve(scene)
+        sides = [w for w in resolved.derived["walls"] if w["name"].startswith("symmetry")]
+        assert [w["condition"] for w in sides] == [condition] * 2
+        if condition == "coulomb":
+            assert [w["friction"] for w in sides] == [0.5, 0.5]
+        results[condition] = record.build(runner.run(resolved))
+    assert float(results["coulomb"].work_friction[-1]) > 0.01 * float(results["free_slip"].kinetic_energy.max())
+    assert float(results["coulomb"].runout_final) < float(results["free_slip"].runout_final)

@@ -14,7 +14,10 @@ BUILT = ("bodies", "walls", "domain", "geostatic_stress", "probe")
 
 def set_away(block: dict, key: str, schema_block: str) -> bool:
     """Whether `block` gives `key` a value other than the scene schema's default for it."""
-    default = scene_schema()["$defs"][schema_block]["properties"][key]["default"]
+    prop = scene_schema()["$defs"][schema_block]["properties"][key]
+    if "$ref" in prop:
+        prop = scene_schema()["$defs"][prop["$ref"].rsplit("/", 1)[-1]]
+    default = prop["default"]
     return block.get(key, default) != default
 
 
@@ -66,6 +69,9 @@ def refuse_contradictions(raw: dict) -> None:
                           "density and specific_gravity, specific_gravity with a model that has an "
                           "initial_void_ratio (" + ", ".join(m for m in model_schemas() if "initial_void_ratio"
                                                              in parameter_names(m)) + ")")
+    if set_away(raw.get("column", {}), "side_walls", "column") and int(raw.get("dimension", 2)) != 3:
+        raise ConfigError(f"scene: column.side_walls = {raw['column']['side_walls']} in 2D (plane strain has no side "
+                          "walls: it would be ignored); allowed: side_walls with dimension: 3")
     if set_away(raw.get("column", {}), "slab_thickness", "column") and int(raw.get("dimension", 2)) != 3:
         raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
                           "ignored); allowed: slab_thickness with dimension: 3")

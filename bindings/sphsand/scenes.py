@@ -43,18 +43,19 @@ def _wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw)
     return fill_defaults(w, scene_schema(), scene_schema()["$defs"]["wall"])
 
 
-def _base(block: dict, kind: str, mu_default: float) -> dict:
-    """The floor's condition: the paper's fixed base (no slip) unless `base.condition` says
-    otherwise; a friction is meaningful for a Coulomb base only."""
-    base = fill_defaults(block.get("base", {}), scene_schema(), scene_schema()["$defs"]["base"])
-    if "friction" in base and base["condition"] != "coulomb":
-        raise ConfigError(f"scene: {kind}.base.friction = {base['friction']} contradicts {kind}.base.condition = "
-                          f"{base['condition']!r} (no friction law on that base); allowed: friction with condition "
-                          "'coulomb'")
-    if base["condition"] == "coulomb":
-        base.setdefault("friction", mu_default)
-    block["base"] = base
-    return base
+def _boundary(block: dict, key: str, kind: str, mu_default: float) -> dict:
+    """The condition of the template's `key` boundary (base: the paper's fixed base unless
+    `base.condition` says otherwise; side_walls: the paper's symmetry planes unless...); a friction
+    is meaningful for a Coulomb one only."""
+    spec = fill_defaults(block.get(key, {}), scene_schema(), scene_schema()["$defs"][key])
+    if "friction" in spec and spec["condition"] != "coulomb":
+        raise ConfigError(f"scene: {kind}.{key}.friction = {spec['friction']} contradicts {kind}.{key}.condition = "
+                          f"{spec['condition']!r} (no friction law on that boundary); allowed: friction with "
+                          "condition 'coulomb'")
+    if spec["condition"] == "coulomb":
+        spec.setdefault("friction", mu_default)
+    block[key] = spec
+    return spec
 
 
 # the run a template sets, in units of tc = sqrt(hi / g) (Lube et al. 2005 find rest by about 3 tc)
@@ -127,7 +128,8 @@ def expand(raw: dict, material: dict) -> dict:
         hi = a * di
         length, height = di, hi
         room = col.setdefault("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
-        base = _base(col, "column", mu_default)
+        base = _boundary(col, "base", "column", mu_default)
+        sides = _boundary(col, "side_walls", "column", mu_default)
         mu_wall = col.setdefault("wall_friction", mu_default)
         gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
         col["gate"] = {"mode": "remove"} if gate["mode"] == "remove" else gate
@@ -137,7 +139,8 @@ def expand(raw: dict, material: dict) -> dict:
         length, height = float(ch["length"]), float(ch["height"])
         di, hi = length, height
         room = float(ch["runout_room"])
-        base = _base(ch, "channel", mu_default)
+        base = _boundary(ch, "base", "channel", mu_default)
+        sides = {"condition": "free_slip"}
         mu_wall = ch.setdefault("wall_friction", mu_default)
     if length < 4 * dx or height < 4 * dx:
         raise ConfigError(
@@ -185,9 +188,8 @@ def expand(raw: dict, material: dict) -> dict:
                            removal_time=(x_end - length) / float(config["channel"]["wall_speed"])))
     if dim == 3:
         for name, y, ny in (("symmetry_front", 0.0, 1.0), ("symmetry_back", thickness, -1.0)):
-            walls.append(fill_defaults({"name": name, "normal": [0.0, ny, 0.0], "condition": "free_slip",
-                                        "span": [[-margin, y, -margin], [x_end, y, top]]},
-                                       scene_schema(), scene_schema()["$defs"]["wall"]))
+            walls.append(_wall(name, [0.0, ny, 0.0], [-margin, y, -margin], [x_end, y, top],
+                               sides.get("friction", 0.0), condition=sides["condition"]))
     config["bodies"] = [body]
     config["walls"] = walls
     config["domain"] = domain

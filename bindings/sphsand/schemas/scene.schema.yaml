@@ -162,6 +162,7 @@ $defs:
       base: {$ref: "#/$defs/base"}
       wall_friction: {unit: "-", type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the back wall and the gate (-); default tan(phi_c/2)"}
       gate: {$ref: "#/$defs/gate"}
+      side_walls: {$ref: "#/$defs/side_walls"}
 
   channel:
     type: object
@@ -186,6 +187,18 @@ $defs:
         default: no_slip
         description: "no_slip: the fixed base (dummies mirror the velocity and carry the sand's stress, shear included); coulomb: a plate with Coulomb friction `friction`; free_slip: frictionless"
       friction: {unit: "-", type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the base (-), with condition 'coulomb' only; default tan(phi_c/2)"}
+
+  side_walls:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "3D only (dimension: 3): the two planes y = 0 and y = slab_thickness that bound the slab. Default: the paper's symmetry planes (frictionless); 'coulomb' makes them the side walls of a quasi-2D experiment (Lube et al. 2005 ran their columns in a channel) with Coulomb friction"
+    properties:
+      condition:
+        enum: [free_slip, coulomb, no_slip]
+        default: free_slip
+        description: "free_slip: symmetry planes; coulomb: plates with Coulomb friction `friction`; no_slip: the sand sticks"
+      friction: {unit: "-", type: number, minimum: 0, maximum: 10, description: "Coulomb mu of the side walls (-), with condition 'coulomb' only; default tan(phi_c/2), as the plates"}
 
   gate:
     type: object
