@@ -29,6 +29,8 @@ variants:
   - {name: dx5_gate_lift, description: "the gate lifted at 1 m/s instead of removed at once (Lube et al. lifted theirs; the speed is an assumption)", column: {gate: {mode: lift, speed: 1.0}}, aspect_ratio: [1.5, 7.0]}
   - {name: dx5_coulomb_base, description: "the Coulomb 0.28 floor of sphsand 0.1.0 instead of the fixed base", column: {base: {condition: coulomb}}, aspect_ratio: [1.5, 7.0]}
   - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
+  - {name: dx5_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes) at 5 mm", dimension: 3, aspect_ratio: [1.5]}
+  - {name: dx5_3d_side_walls, description: "the 5 cm slab between Coulomb side walls (mu = tan(phi_c/2)), as in a quasi-2D experiment", dimension: 3, column: {side_walls: {condition: coulomb}}, aspect_ratio: [1.5]}
   # the number of steps: twice the default CFL factor 0.2
   - {name: dx5_cfl0.4, numerics: {cfl: 0.4}, aspect_ratio: [1.5, 7.0]}
   # round-off ensemble: the re-sort interval changes only the storage order of the particles,
