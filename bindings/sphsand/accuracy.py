@@ -55,8 +55,11 @@ def expected_error(aspect_ratio: float, particles_across: float) -> dict:
     i0, i1, wa, outside = _bracket(ratios, aspect_ratio)
     result = {"outside": outside, "basis": data["basis"]}
     along = []
-    for a in (ratios[i0], ratios[i1]):
+    for a, weight in ((ratios[i0], 1 - wa), (ratios[i1], wa)):
         col = columns[a]
+        if weight == 0.0:  # at a measured aspect ratio: its own rungs alone (0 x NaN would be NaN)
+            along.append({"runout": 0.0, "height": 0.0})
+            continue
         if particles_across >= col["particles_across"][-1] * (1 - 1e-9):
             # at or beyond the reference (the finest rung) of this aspect ratio: no estimate
             along.append({"runout": math.nan, "height": math.nan})
