@@ -42,14 +42,13 @@ def refuse_contradictions(raw: dict) -> None:
     if "speed" in gate and gate.get("mode", scene_schema()["$defs"]["gate"]["properties"]["mode"]["default"]) == "remove":
         raise ConfigError(f"scene: column.gate.speed = {gate['speed']} contradicts column.gate.mode = "
                           "'remove' (the gate is removed at once); allowed: speed with mode 'lift' or 'slide'")
-    given = raw.get("numerics", {})
-    if given.get("time_step") is not None:
-        clash = [k for k in ("cfl", "force_factor", "max_dt") if k in given]
-        if clash:
-            raise ConfigError(f"scene: numerics.time_step = {given['time_step']} (a fixed step) contradicts "
-                              f"numerics.{clash[0]} = {given[clash[0]]} (a control of the adaptive step); "
-                              "allowed: one of the two")
     numerics = raw.get("numerics", {})
+    if numerics.get("time_step") is not None:
+        clash = [k for k in ("cfl", "force_factor", "max_dt") if k in numerics]
+        if clash:
+            raise ConfigError(f"scene: numerics.time_step = {numerics['time_step']} (a fixed step) contradicts "
+                              f"numerics.{clash[0]} = {numerics[clash[0]]} (a control of the adaptive step); "
+                              "allowed: one of the two")
     for key, switch, on in (("artificial_stress_epsilon", "artificial_stress", False),
                             ("artificial_stress_exponent", "artificial_stress", False),
                             ("correction_floor", "gradient_correction", True)):

@@ -44,9 +44,9 @@ def _wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw)
 
 
 def _boundary(block: dict, key: str, kind: str, mu_default: float) -> dict:
-    """The condition of the template's `key` boundary (base: the paper's fixed base unless
-    `base.condition` says otherwise; side_walls: the paper's symmetry planes unless...); a friction
-    is meaningful for a Coulomb one only."""
+    """The condition of the template's `key` boundary, `base` (the paper's fixed base by default)
+    or `side_walls` (the paper's symmetry planes by default); a friction is meaningful for a
+    Coulomb one only, and defaults to the plates' tan(phi_c / 2)."""
     spec = fill_defaults(block.get(key, {}), scene_schema(), scene_schema()["$defs"][key])
     if "friction" in spec and spec["condition"] != "coulomb":
         raise ConfigError(f"scene: {kind}.{key}.friction = {spec['friction']} contradicts {kind}.{key}.condition = "
