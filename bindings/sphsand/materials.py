@@ -19,7 +19,8 @@ import functools
 from importlib import resources
 from pathlib import Path
 
-from .config import ConfigError, model_schemas, read_yaml, validate
+from . import _core
+from .config import ConfigError, model_schemas, read_yaml, scene_schema, validate
 
 
 def parameter_names(model: str) -> list[str]:
@@ -104,7 +105,8 @@ def resolve_material(config: dict) -> dict:
         )
     build_model(name, params)  # the model's own checks across its parameters
     if density is None and "initial_void_ratio" in params:  # a sand: the density from G_s and e0
-        density = mat.get("specific_gravity", 2.65) * WATER_DENSITY / (1.0 + params["initial_void_ratio"])
+        gs = mat.get("specific_gravity", scene_schema()["$defs"]["material"]["properties"]["specific_gravity"]["default"])
+        density = gs * WATER_DENSITY / (1.0 + params["initial_void_ratio"])
     if density is None:
         raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
     return {"name": name, "density": float(density), "parameters": params}
@@ -113,8 +115,6 @@ def resolve_material(config: dict) -> dict:
 def build_model(name: str, parameters: dict):
     """The engine's model `name` with `parameters` (a complete set): its own checks raise a
     ConfigError that names the key, the value and what is allowed."""
-    from . import _core
-
     try:
         return _core.Model({"name": name, **parameters})
     except ValueError as exc:
