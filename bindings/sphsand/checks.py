@@ -5,7 +5,7 @@ are filled (sphsand.scenes.prepare)."""
 
 from __future__ import annotations
 
-from .config import ConfigError, model_schemas, scene_schema
+from .config import ConfigError, fill_defaults, model_schemas, scene_schema
 from .materials import parameter_names
 
 #: what a template builds itself: a template scene may not give these
@@ -18,7 +18,10 @@ def set_away(block: dict, key: str, schema_block: str) -> bool:
     if "$ref" in prop:
         prop = scene_schema()["$defs"][prop["$ref"].rsplit("/", 1)[-1]]
     default = prop["default"]
-    return block.get(key, default) != default
+    value = block.get(key, default)
+    if isinstance(default, dict) and isinstance(value, dict):  # a block: compared with its defaults filled
+        return fill_defaults(value, scene_schema(), prop) != fill_defaults(default, scene_schema(), prop)
+    return value != default
 
 
 def refuse_contradictions(raw: dict) -> None:

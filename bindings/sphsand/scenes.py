@@ -130,6 +130,8 @@ def expand(raw: dict, material: dict) -> dict:
         room = col.setdefault("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
         base = _boundary(col, "base", "column", mu_default)
         sides = _boundary(col, "side_walls", "column", mu_default)
+        if dim != 3:
+            col.pop("side_walls")  # plane strain has none
         mu_wall = col.setdefault("wall_friction", mu_default)
         gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
         col["gate"] = {"mode": "remove"} if gate["mode"] == "remove" else gate
