@@ -8,5 +8,5 @@ scene:
 grid:
   aspect_ratio: [0.5, 1.0, 1.5, 3.0, 7.0, 9.0]
   e0: [0.75, 0.85, 0.95, 1.05]
-threads: 2
+threads: 1  # two 1-thread jobs on two cores: 1.21-1.24x the grid throughput of one 2-thread job (docs/performance.md)
 mem_mb: 8000
