@@ -50,8 +50,7 @@ def _template(args) -> int:
     import yaml
 
     from . import ConfigError, resolve
-    from .materials import resolve_material
-    from .scene_extras import k0_default
+    from .materials import at_rest_coefficient, resolve_material
     from .scenes import as_custom
 
     block = {"aspect_ratio": args.aspect_ratio} if args.kind == "column" else {"height": args.aspect_ratio * 0.2}
@@ -69,7 +68,7 @@ def _template(args) -> int:
 
     print(f"# sphsand {args.kind} template, every default filled in (tc = sqrt(hi/g) = {characteristic_time(scene):.4g} s): "
           f"run.t_end = {T_END_TC:g} tc, output every {OUTPUT_INTERVAL_TC:g} tc, rest hold {REST_HOLD_TC:g} tc;\n"
-          f"# initial stress: the K0 state, K0 = {k0_default(resolve_material(scene.config)):.4g} (Jaky); the walls it builds: "
+          f"# initial stress: the K0 state, K0 = {at_rest_coefficient(resolve_material(scene.config)):.4g} (Jaky); the walls it builds: "
           + "; ".join(f"{w['name']} {w['condition']}" + (f" mu = {w['friction']:.4g}" if w["condition"] == "coulomb" else "")
                       for w in scene.derived["walls"]) + "\n" + text, end="")
     return 0

@@ -103,13 +103,15 @@ def resolve_material(config: dict) -> dict:
             f"scene: material.parameters.{missing[0]} is missing; model {name!r} requires "
             + ", ".join(parameter_names(name))
         )
-    build_model(name, params)  # the model's own checks across its parameters
+    model = build_model(name, params)  # the model's own checks across its parameters
     if density is None and "initial_void_ratio" in params:  # a sand: the density from G_s and e0
         gs = mat.get("specific_gravity", scene_schema()["$defs"]["material"]["properties"]["specific_gravity"]["default"])
         density = gs * WATER_DENSITY / (1.0 + params["initial_void_ratio"])
     if density is None:
         raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
-    return {"name": name, "density": float(density), "parameters": params}
+    return {"name": name, "density": float(density), "parameters": params,
+            "critical_friction_angle": model.critical_friction_angle,
+            "at_rest_coefficient": model.at_rest_coefficient}
 
 
 def build_model(name: str, parameters: dict):
@@ -123,11 +125,11 @@ def build_model(name: str, parameters: dict):
 
 def critical_friction_angle(material: dict) -> float:
     """The friction angle (deg) at large strain of a resolved material, 0 without one: it sets
-    the templates' default wall friction tan(phi/2)."""
-    return build_model(material["name"], material["parameters"]).critical_friction_angle
+    the templates' default wall friction tan(phi/2) (the model's answer, kept by resolve_material)."""
+    return material["critical_friction_angle"]
 
 
 def at_rest_coefficient(material: dict) -> float:
     """K0 of a resolved material at rest under its own weight (the model's: Jaky's 1 - sin(phi_c)
-    for a frictional model, nu / (1 - nu) for a linear elastic one)."""
-    return build_model(material["name"], material["parameters"]).at_rest_coefficient
+    for a frictional model, nu / (1 - nu) for a linear elastic one; kept by resolve_material)."""
+    return material["at_rest_coefficient"]

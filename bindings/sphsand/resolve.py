@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _core, scene_extras, scenes
 from .checks import BUILT
-from .config import ConfigError
+from .config import ConfigError, read_yaml
 
 
 
@@ -185,8 +185,6 @@ def resolve(source) -> ResolvedScene:
     """Scene (path, mapping or loaded config) -> ResolvedScene. A template is expanded first
     into the bodies, walls, domain, initial stress and probe a custom scene would give; from
     there every scene takes the same path."""
-    from .config import read_yaml
-
     raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
     config, material = scenes.prepare(raw)
     template = config.get("scene", "custom") != "custom"

@@ -9,8 +9,6 @@ for a frictional model and nu / (1 - nu) for a linear elastic one.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from . import materials
@@ -18,12 +16,6 @@ from .config import ConfigError
 
 #: probe.flow_axis -> (coordinate index, sign)
 AXES = {"x": (0, 1.0), "-x": (0, -1.0), "y": (1, 1.0), "-y": (1, -1.0)}
-
-
-def k0_default(material: dict) -> float:
-    """The model's K0 at rest (`material`: a resolved material, sphsand.materials.resolve_material):
-    Jaky's 1 - sin(phi_c) of a frictional model, nu / (1 - nu) of a linear elastic one."""
-    return materials.at_rest_coefficient(material)
 
 
 def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float, k0: float) -> np.ndarray:
@@ -47,7 +39,7 @@ def build(config: dict, positions: np.ndarray, material: dict, gravity: list) ->
         if g == 0 or any(abs(c) > 1e-12 * g for c in gravity[:-1]):
             raise ConfigError(f"scene: geostatic_stress with gravity = {gravity}; allowed: gravity along the last "
                               "(vertical) axis, non-zero")
-        k0 = float(spec["k0"]) if "k0" in spec else k0_default(material)
+        k0 = float(spec["k0"]) if "k0" in spec else materials.at_rest_coefficient(material)
         surface = float(spec.get("surface", top))
         if surface < top - 0.5 * dx - 1e-12:
             raise ConfigError(f"scene: geostatic_stress.surface = {surface} lies below the top of the bodies "

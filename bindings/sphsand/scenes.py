@@ -27,7 +27,6 @@ from . import materials
 from .checks import refuse_contradictions
 from .config import ConfigError, fill_defaults, scene_schema, validate
 from .lube import lube_runout
-from .scene_extras import k0_default
 
 
 def _friction_default(material: dict) -> float:
@@ -197,7 +196,7 @@ def expand(raw: dict, material: dict) -> dict:
     config["domain"] = domain
     tc = math.sqrt(hi / g) if g > 0 else 1.0
     _run_defaults(config.setdefault("run", {}), tc)
-    config["geostatic_stress"] = {"surface": height, "k0": k0_default(material)}
+    config["geostatic_stress"] = {"surface": height, "k0": materials.at_rest_coefficient(material)}
     config["probe"] = {"origin": [0.0] * dim, "flow_axis": "x", "reference_length": di, "initial_height": hi}
     return config
 
