@@ -6,7 +6,7 @@ STUDY   ?= quick
 CORES   ?= 2
 SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not -name '*.pyc' 2>/dev/null)
 
-.PHONY: install dev test test-slow test-unit study bench bench-peer clean
+.PHONY: install dev test test-slow test-unit study bench bench-whole bench-peer clean
 
 install: $(VENV)/.installed
 
@@ -48,6 +48,12 @@ ifeq ($(REF),)
 else
 	$(PY) benchmarks/bench_compare.py --ref $(REF)
 endif
+
+# whole columns to rest, this build against REF (default v0.1.0) side by side, one thread each,
+# interleaved rounds (benchmarks/whole_compare.py; WHOLE_ARGS e.g. --aspect-ratio 7 --spacing 0.005)
+WHOLE_ARGS ?=
+bench-whole: install
+	$(PY) benchmarks/whole_compare.py --ref $(or $(REF),v0.1.0) $(WHOLE_ARGS)
 
 # PySPH 1.0b2 from PyPI in its own venv (builds from source, about 10 minutes the first time),
 # then the colliding rings timed in both codes in the same run (benchmarks/bench_peer.py)

@@ -1,0 +1,115 @@
+"""Whole columns, this build against a reference revision, side by side on one machine
+(`make bench-whole REF=v0.1.0`).
+
+The bench window of `make bench` is the first 520 steps of a collapse; a whole run to rest also
+pays for what the collapse brings later (a spread deposit, more neighbour-list rebuilds, more
+free-surface points, wall dummies under the whole deposit) and for its number of steps. Here
+both builds (the reference built once in a git worktree, as `make bench REF=` does) run the same
+column to rest, each run in its own process on one thread, interleaved round by round (this,
+reference, this, ...) so that a drift of the machine's speed falls on both. Printed per run:
+the steps to rest, the wall and CPU seconds, the throughput; per round the ratio of the CPU
+times (reference over this: above 1 means this build takes less core time); then the ratio's
+median and range. Writes results/bench/whole_compare.json.
+
+The scene: the column template at a given aspect ratio, spacing and e0 (SIMSAND, Toyoura sand).
+`--base coulomb` (the default) runs both revisions on the Coulomb 0.28 floor, the only base
+0.1.0 has (`column.base: {condition: coulomb}` here); `--base default` runs each revision's
+default base (this one's fixed base against 0.1.0's Coulomb floor: the cost of the release as
+shipped). Results differ between revisions where the physics changed; the steps are printed.
+
+    python benchmarks/whole_compare.py --ref v0.1.0 [--aspect-ratio 1.5] [--spacing 0.002]
+        [--e0 0.95] [--base coulomb|default] [--rounds 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from bench_compare import build_reference, build_this  # noqa: E402
+
+# The child: runs one column to rest with the sphsand on its path and prints one JSON line.
+CHILD = r"""
+import json, resource, sys, time
+import sphsand
+from sphsand import resolve, runner
+from sphsand.config import ConfigError
+a, dx, e0, base = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+scene = {"scene": "column", "spacing": dx, "column": {"aspect_ratio": a},
+         "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": e0}}}
+if base == "coulomb":
+    try:  # a revision with a base option; 0.1.0 has none and its floor is the Coulomb one
+        resolved = resolve({**scene, "column": {**scene["column"], "base": {"condition": "coulomb"}}})
+    except ConfigError:
+        resolved = resolve(scene)
+else:
+    resolved = resolve(scene)
+cpu0, t0 = time.process_time(), time.perf_counter()
+out = runner.run(resolved, threads=1)
+wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
+n = int(out.sim.n_material)
+print(json.dumps({"location": sphsand.__file__, "stop": out.stop_reason, "steps": int(out.sim.steps),
+                  "particles": n, "wall": wall, "cpu": cpu, "rate": n * out.sim.steps / wall,
+                  "runout": float(out.series.values["runout"][-1]) if "runout" in out.series.values else None}))
+"""
+
+
+def one_run(site: Path, a: float, dx: float, e0: float, base: str) -> dict:
+    """One whole column in its own process, importing sphsand from `site` only (as bench_compare)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(site), sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]])
+    env["OMP_NUM_THREADS"] = "1"
+    with tempfile.TemporaryDirectory() as tmp:
+        res = subprocess.run([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base],
+                             check=True, env=env, cwd=tmp, capture_output=True, text=True)
+    row = json.loads(res.stdout.strip().splitlines()[-1])
+    if not row["location"].startswith(str(site)):
+        raise SystemExit(f"the run did not import sphsand from {site}: {row['location']}")
+    return row
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--ref", required=True, help="a git revision: tag, branch or commit")
+    ap.add_argument("--aspect-ratio", type=float, default=1.5)
+    ap.add_argument("--spacing", type=float, default=0.002)
+    ap.add_argument("--e0", type=float, default=0.95)
+    ap.add_argument("--base", choices=("coulomb", "default"), default="coulomb")
+    ap.add_argument("--rounds", type=int, default=3)
+    args = ap.parse_args(argv)
+    if args.rounds < 1:
+        raise SystemExit(f"--rounds is {args.rounds}; allowed: 1 or more")
+    ref_site = build_reference(args.ref)
+    this_site = build_this()
+    cur, ref = [], []
+    for k in range(args.rounds):
+        for side, site, rows in (("this", this_site, cur), (args.ref, ref_site, ref)):
+            rows.append(one_run(site, args.aspect_ratio, args.spacing, args.e0, args.base))
+            r = rows[-1]
+            print(f"  round {k + 1}, {side}: {r['stop']} after {r['steps']:,} steps, {r['particles']:,} particles, "
+                  f"{r['wall']:.0f} s wall, {r['cpu']:.0f} s CPU, {r['rate'] / 1e6:.3f} Mps/s", flush=True)
+    ratios = [r["cpu"] / c["cpu"] for c, r in zip(cur, ref)]
+    report = {"ref": args.ref, "aspect_ratio": args.aspect_ratio, "spacing": args.spacing, "e0": args.e0,
+              "base": args.base, "rounds": args.rounds, "this": cur, "reference": ref,
+              "cpu_ratio_median": statistics.median(ratios), "cpu_ratio_min": min(ratios),
+              "cpu_ratio_max": max(ratios), "cpu_ratios": ratios}
+    print(f"a = {args.aspect_ratio:g}, {1000 * args.spacing:g} mm, e0 = {args.e0:g}, base {args.base}, one thread: "
+          f"CPU time this {statistics.median(c['cpu'] for c in cur):.0f} s, {args.ref} "
+          f"{statistics.median(r['cpu'] for r in ref):.0f} s (medians); {args.ref} over this "
+          f"{report['cpu_ratio_median']:.2f} (rounds {min(ratios):.2f}-{max(ratios):.2f})", flush=True)
+    from bench_engine import write_results
+    write_results("whole_compare.json", report)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
