@@ -28,6 +28,8 @@ variants:
   # the causes of the difference from Lube, one at a time at 5 mm
   - {name: dx5_gate_lift, description: "the gate lifted at 1 m/s instead of removed at once (Lube et al. lifted theirs; the speed is an assumption)", column: {gate: {mode: lift, speed: 1.0}}, aspect_ratio: [1.5, 7.0]}
   - {name: dx5_coulomb_base, description: "the Coulomb 0.28 floor of sphsand 0.1.0 instead of the fixed base", column: {base: {condition: coulomb}}, aspect_ratio: [1.5, 7.0]}
+  - {name: dx5_min_pressure10, description: "SIMSAND's stiffness floor p_min at 10 Pa instead of 100 Pa (the rule at the free surface)", set: {material.parameters.min_pressure: 10.0}, aspect_ratio: [1.5, 7.0]}
+  - {name: dx5_min_pressure1000, description: "SIMSAND's stiffness floor p_min at 1 kPa instead of 100 Pa (the rule at the free surface)", set: {material.parameters.min_pressure: 1000.0}, aspect_ratio: [1.5, 7.0]}
   - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
   - {name: dx5_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes) at 5 mm", dimension: 3, aspect_ratio: [1.5]}
   - {name: dx5_3d_side_walls, description: "the 5 cm slab between Coulomb side walls (mu = tan(phi_c/2)), as in a quasi-2D experiment", dimension: 3, column: {side_walls: {condition: coulomb}}, aspect_ratio: [1.5]}
