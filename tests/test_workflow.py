@@ -1,6 +1,7 @@
 """The Snakemake study pipeline: dry runs of every study, a tiny 2 x 2 study end to end (also
 through the cluster path), the combined dataset, failures reported with their grid point."""
 
+import copy
 import json
 import os
 import shutil
@@ -222,8 +223,13 @@ def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
 
     study = load_study(ROOT / "studies/paper.yaml")
     measured = {0.5: 57, 1.0: 197, 1.5: 375, 3.0: 1169, 7.0: 4397, 9.0: 6333}
+    at_measured_step = copy.deepcopy(study)  # those runs had the default cfl 0.2; the study runs 0.4
+    at_measured_step["scene"]["numerics"] = {**study["scene"].get("numerics", {}), "cfl": 0.2}
     for a, seconds in measured.items():
-        assert estimated_core_seconds(study, a, 0.75) == pytest.approx(seconds, rel=0.15), a
+        assert estimated_core_seconds(at_measured_step, a, 0.75) == pytest.approx(seconds, rel=0.15), a
+        # the steps scale as 1 / cfl
+        assert estimated_core_seconds(study, a, 0.75) == pytest.approx(
+            seconds * 0.2 / study["scene"]["numerics"]["cfl"], rel=0.15), a
     prio = job_priorities(study)
     order = sorted(grid_points(study), key=lambda p: -prio[p])
     assert order[0].startswith("a9_") and order[-1].startswith("a0.5_")

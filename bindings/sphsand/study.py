@@ -149,7 +149,7 @@ def _ladder_variants(study: dict) -> list:
 # one thread, AMD EPYC): the steps to rest grow as a^0.64 (40,000 at a = 0.5 to 255,000 at a = 9)
 # and with di / dx, and the engine did 0.86 x 10^6 particle-steps per second of one core on
 # whole columns. It orders the jobs (longest first) and sizes their cluster runtime.
-STEPS_AT_A1 = 62_000  # at di / dx = 50 and cfl = 0.2
+STEPS_AT_A1 = 62_000  # at di / dx = 50 and cfl = 0.2 (the steps scale as 1 / cfl)
 PARTICLE_STEPS_PER_CORE_SECOND = 0.86e6
 
 
@@ -157,7 +157,7 @@ def estimated_core_seconds(study: dict, a: float, e0: float, variant: str | None
     """The estimated core-seconds of one grid point (see the cost model above)."""
     scene = grid_scene(study, a, e0, variant)
     dx = float(scene.get("spacing", 0.005))
-    cfl = float(scene.get("numerics", {}).get("cfl", 0.2))
+    cfl = float(scene.get("numerics", {}).get("cfl", fill_defaults({})["numerics"]["cfl"]))
     if scene.get("scene") == "channel":
         ch = scene.get("channel", {})
         length = float(ch.get("length", 0.2))
