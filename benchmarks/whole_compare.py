@@ -15,10 +15,12 @@ The scene: the column template at a given aspect ratio, spacing and e0 (SIMSAND,
 `--base coulomb` (the default) runs both revisions on the Coulomb 0.28 floor, the only base
 0.1.0 has (`column.base: {condition: coulomb}` here); `--base default` runs each revision's
 default base (this one's fixed base against 0.1.0's Coulomb floor: the cost of the release as
-shipped). Results differ between revisions where the physics changed; the steps are printed.
+shipped). `--cfl` sets the time-step factor of this build's runs only (a study that runs at
+another factor than the default, as `studies/paper.yaml` at 0.4); the reference keeps its own.
+Results differ between revisions where the physics changed; the steps are printed.
 
     python benchmarks/whole_compare.py --ref v0.1.0 [--aspect-ratio 1.5] [--spacing 0.002]
-        [--e0 0.95] [--base coulomb|default] [--rounds 3]
+        [--e0 0.95] [--base coulomb|default] [--cfl 0.4] [--rounds 3]
 """
 
 from __future__ import annotations
@@ -43,9 +45,11 @@ import json, resource, sys, time
 import sphsand
 from sphsand import resolve, runner
 from sphsand.config import ConfigError
-a, dx, e0, base = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+a, dx, e0, base, cfl = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4], sys.argv[5]
 scene = {"scene": "column", "spacing": dx, "column": {"aspect_ratio": a},
          "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": e0}}}
+if cfl != "default":
+    scene["numerics"] = {"cfl": float(cfl)}
 if base == "coulomb":
     try:  # a revision with a base option; 0.1.0 has none and its floor is the Coulomb one
         resolved = resolve({**scene, "column": {**scene["column"], "base": {"condition": "coulomb"}}})
@@ -63,13 +67,13 @@ print(json.dumps({"location": sphsand.__file__, "stop": out.stop_reason, "steps"
 """
 
 
-def one_run(site: Path, a: float, dx: float, e0: float, base: str) -> dict:
+def one_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str = "default") -> dict:
     """One whole column in its own process, importing sphsand from `site` only (as bench_compare)."""
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(site), sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]])
     env["OMP_NUM_THREADS"] = "1"
     with tempfile.TemporaryDirectory() as tmp:
-        res = subprocess.run([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base],
+        res = subprocess.run([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
                              check=True, env=env, cwd=tmp, capture_output=True, text=True)
     row = json.loads(res.stdout.strip().splitlines()[-1])
     if not row["location"].startswith(str(site)):
@@ -85,24 +89,28 @@ def main(argv=None) -> int:
     ap.add_argument("--e0", type=float, default=0.95)
     ap.add_argument("--base", choices=("coulomb", "default"), default="coulomb")
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--cfl", type=float, default=None,
+                    help="time-step factor of this build's runs (e.g. the paper study's 0.4); the reference runs its default")
     args = ap.parse_args(argv)
     if args.rounds < 1:
         raise SystemExit(f"--rounds is {args.rounds}; allowed: 1 or more")
     ref_site = build_reference(args.ref)
     this_site = build_this()
     cur, ref = [], []
+    this_cfl = "default" if args.cfl is None else str(args.cfl)
     for k in range(args.rounds):
-        for side, site, rows in (("this", this_site, cur), (args.ref, ref_site, ref)):
-            rows.append(one_run(site, args.aspect_ratio, args.spacing, args.e0, args.base))
+        for side, site, rows, cfl in (("this", this_site, cur, this_cfl), (args.ref, ref_site, ref, "default")):
+            rows.append(one_run(site, args.aspect_ratio, args.spacing, args.e0, args.base, cfl))
             r = rows[-1]
             print(f"  round {k + 1}, {side}: {r['stop']} after {r['steps']:,} steps, {r['particles']:,} particles, "
                   f"{r['wall']:.0f} s wall, {r['cpu']:.0f} s CPU, {r['rate'] / 1e6:.3f} Mps/s", flush=True)
     ratios = [r["cpu"] / c["cpu"] for c, r in zip(cur, ref)]
     report = {"ref": args.ref, "aspect_ratio": args.aspect_ratio, "spacing": args.spacing, "e0": args.e0,
-              "base": args.base, "rounds": args.rounds, "this": cur, "reference": ref,
+              "base": args.base, "cfl_this": this_cfl, "rounds": args.rounds, "this": cur, "reference": ref,
               "cpu_ratio_median": statistics.median(ratios), "cpu_ratio_min": min(ratios),
               "cpu_ratio_max": max(ratios), "cpu_ratios": ratios}
-    print(f"a = {args.aspect_ratio:g}, {1000 * args.spacing:g} mm, e0 = {args.e0:g}, base {args.base}, one thread: "
+    print(f"a = {args.aspect_ratio:g}, {1000 * args.spacing:g} mm, e0 = {args.e0:g}, base {args.base}, cfl of this "
+          f"{this_cfl}, one thread: "
           f"CPU time this {statistics.median(c['cpu'] for c in cur):.0f} s, {args.ref} "
           f"{statistics.median(r['cpu'] for r in ref):.0f} s (medians); {args.ref} over this "
           f"{report['cpu_ratio_median']:.2f} (rounds {min(ratios):.2f}-{max(ratios):.2f})", flush=True)
