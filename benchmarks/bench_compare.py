@@ -66,13 +66,19 @@ def build_this() -> Path:
     return pip_build(ROOT, ROOT / "build" / "bench-this")
 
 
-def one_round(site: Path, particles: int, threads: int, repeats: int, steps: int) -> dict:
-    """One bench_engine measurement in its own process, importing sphsand from `site` only:
-    `python -S` skips the venv's .pth hooks (an editable install's finder would win over
-    PYTHONPATH), the venv's packages come after `site` on the path."""
+def site_env(site: Path) -> dict:
+    """The environment of a child `python -S` that imports sphsand from `site` only: `-S` skips
+    the venv's .pth hooks (an editable install's finder would win over PYTHONPATH), the venv's
+    packages come after `site` on the path."""
     import sysconfig
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(site), sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]])
+    return env
+
+
+def one_round(site: Path, particles: int, threads: int, repeats: int, steps: int) -> dict:
+    """One bench_engine measurement in its own process, importing sphsand from `site` only."""
+    env = site_env(site)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "round.json"
         subprocess.run([sys.executable, "-S", str(BENCH), "--case", f"simsand:{particles}", "--threads",

@@ -27,21 +27,19 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import statistics
 import subprocess
 import sys
-import sysconfig
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
-from bench_compare import build_reference, build_this  # noqa: E402
+from bench_compare import build_reference, build_this, site_env  # noqa: E402
 
 # The child: runs one column to rest with the sphsand on its path and prints one JSON line.
 CHILD = r"""
-import json, resource, sys, time
+import json, sys, time
 import sphsand
 from sphsand import resolve, runner
 from sphsand.config import ConfigError
@@ -51,9 +49,11 @@ scene = {"scene": "column", "spacing": dx, "column": {"aspect_ratio": a},
 if cfl != "default":
     scene["numerics"] = {"cfl": float(cfl)}
 if base == "coulomb":
-    try:  # a revision with a base option; 0.1.0 has none and its floor is the Coulomb one
+    try:
         resolved = resolve({**scene, "column": {**scene["column"], "base": {"condition": "coulomb"}}})
-    except ConfigError:
+    except ConfigError as exc:  # 0.1.0 has no base option: its floor is the Coulomb one
+        if "'base'" not in str(exc):
+            raise
         resolved = resolve(scene)
 else:
     resolved = resolve(scene)
@@ -69,9 +69,7 @@ print(json.dumps({"location": sphsand.__file__, "stop": out.stop_reason, "steps"
 
 def one_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str = "default") -> dict:
     """One whole column in its own process, importing sphsand from `site` only (as bench_compare)."""
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(site), sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]])
-    env["OMP_NUM_THREADS"] = "1"
+    env = {**site_env(site), "OMP_NUM_THREADS": "1"}
     with tempfile.TemporaryDirectory() as tmp:
         res = subprocess.run([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
                              check=True, env=env, cwd=tmp, capture_output=True, text=True)
