@@ -26,6 +26,7 @@ rule all:
         else [
             f"{RESULTS}/collapse.nc",
             f"{RESULTS}/lube_deviation.csv",
+            f"{RESULTS}/paper_claims.csv",
             f"{RESULTS}/figures/fig13_14_time_series.png",
             f"{RESULTS}/figures/fig12_final_deposits.png",
             f"{RESULTS}/figures/fig10_plastic_strain.png",

@@ -15,7 +15,7 @@ def pytest_addoption(parser):
 # A module's tier is set here; a test may carry another tier's marker itself.
 TIERS = {
     "unit": ("test_kernels", "test_neighbours", "test_operators", "test_config_errors", "test_bad_input",
-             "test_simsand", "test_richardson", "test_models"),
+             "test_simsand", "test_richardson", "test_models", "test_paper_claims"),
     "physics": ("test_base", "test_coulomb_wall", "test_conservation", "test_elastic_physics", "test_extremes",
                 "test_faults", "test_neighbour_skin", "test_scenes", "test_custom_scenes", "test_threads", "test_api"),
     "workflow": ("test_workflow", "test_figures"),

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 import yaml
@@ -55,12 +56,15 @@ def tiny_result(tmp_path_factory):
 
 
 def test_tiny_study_end_to_end(tiny_result):
-    for f in ("collapse.nc", "report.html", "lube_deviation.csv", "figures/fig11_final_runout_height.png",
+    for f in ("collapse.nc", "report.html", "lube_deviation.csv", "paper_claims.csv", "column_measures.csv",
+              "figures/fig11_final_runout_height.png",
               "figures/fig13_14_time_series.png", "figures/fig12_final_deposits.png", "figures/fig10_plastic_strain.png"):
         assert (tiny_result / f).stat().st_size > 0, f
     assert len(list((tiny_result / "benchmarks").glob("*.tsv"))) == 4
     html = (tiny_result / "report.html").read_text()
-    assert "fig11_final_runout_height.png" in html
+    assert "fig11_final_runout_height.png" in html and "paper_claims.csv" in html
+    claims = pd.read_csv(tiny_result / "paper_claims.csv")
+    assert len(claims) == 11 and set(claims.columns) >= {"claim", "criterion", "measured", "met", "of", "holds"}
 
 
 def test_a_second_invocation_reruns_no_simulation(tiny_result):

@@ -34,3 +34,17 @@ rule convergence:
         f"{RESULTS}/logs/convergence.log",
     script:
         "../scripts/convergence.py"
+
+
+# The qualitative claims of Yin et al. (2018) about their grid, one by one (sphsand.paper_claims):
+# what each says, the criterion it is judged on, what the study measured, how many slices meet it.
+rule paper_claims:
+    input:
+        f"{RESULTS}/collapse.nc",
+    output:
+        claims=report(f"{RESULTS}/paper_claims.csv", category="Tables", caption="../report/paper_claims.rst"),
+        measures=report(f"{RESULTS}/column_measures.csv", category="Tables", caption="../report/column_measures.rst"),
+    log:
+        f"{RESULTS}/logs/paper_claims.log",
+    script:
+        "../scripts/paper_claims.py"
