@@ -30,6 +30,8 @@ variants:
   - {name: dx5_coulomb_base, description: "the Coulomb 0.28 floor of sphsand 0.1.0 instead of the fixed base", column: {base: {condition: coulomb}}, aspect_ratio: [1.5, 7.0]}
   - {name: dx5_min_pressure10, description: "SIMSAND's stiffness floor p_min at 10 Pa instead of 100 Pa (the rule at the free surface)", set: {material.parameters.min_pressure: 10.0}, aspect_ratio: [1.5, 7.0]}
   - {name: dx5_min_pressure1000, description: "SIMSAND's stiffness floor p_min at 1 kPa instead of 100 Pa (the rule at the free surface)", set: {material.parameters.min_pressure: 1000.0}, aspect_ratio: [1.5, 7.0]}
+  - {name: dx5_min_pressure10_viscosity_floor, description: "p_min at 10 Pa with the viscosity's wave speed floored at 36 m/s (SIMSAND's c at 100 Pa, e = 0.95): the floor's route through the material alone", set: {material.parameters.min_pressure: 10.0, numerics.viscosity_wave_speed_floor: 36.0}, aspect_ratio: [1.5, 7.0]}
+  - {name: dx5_viscosity_floor, description: "the viscosity's wave speed floored at 36 m/s at the default p_min of 100 Pa (the control of the variant above)", set: {numerics.viscosity_wave_speed_floor: 36.0}, aspect_ratio: [1.5, 7.0]}
   - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
   - {name: dx5_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes) at 5 mm", dimension: 3, aspect_ratio: [1.5]}
   - {name: dx5_3d_side_walls, description: "the 5 cm slab between Coulomb side walls (mu = tan(phi_c/2)), as in a quasi-2D experiment", dimension: 3, column: {side_walls: {condition: coulomb}}, aspect_ratio: [1.5]}

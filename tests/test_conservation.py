@@ -58,3 +58,31 @@ def test_plain_gradient_is_not_objective_at_free_surface():
     surface (the kernel is truncated there), stresses build up and angular momentum is lost:
     > 10 % in a quarter turn. This is why the corrected gradient is the default."""
     assert spin_drift(False, 0.25) > 0.1
+
+
+def viscous_run(rng_seed: int, floor: float, steps: int):
+    scene = block([0, 0], [0.1, 0.08], 0.005, numerics={"viscosity_alpha": 0.5, "viscosity_wave_speed_floor": floor})
+    sim = Simulation(scene)
+    sim.velocity[:] = np.random.default_rng(rng_seed).normal(0.0, 0.5, size=sim.velocity.shape)
+    for _ in range(steps):
+        sim.step()
+    return sim
+
+
+def test_the_viscosity_wave_speed_floor_replaces_slower_wave_speeds_only():
+    """numerics.viscosity_wave_speed_floor: below every particle's wave speed it changes no bit;
+    above it (the elastic block's c is uniform at the start) the linear viscosity scales by
+    floor / c, while the time step keeps the material's c."""
+    plain = viscous_run(7, 0.0, 20)
+    below = viscous_run(7, 1.0, 20)
+    assert np.array_equal(plain.position, below.position) and np.array_equal(plain.velocity, below.velocity)
+    start = viscous_run(7, 0.0, 0).field("wave_speed")  # the c of the first step: uniform
+    c = float(np.max(start))
+    assert np.ptp(start) < 1e-9 * c
+    first, floored = viscous_run(7, 0.0, 1), viscous_run(7, 3.0 * c, 1)
+    assert floored.time == first.time  # the same first step: the time step keeps the material c
+    # the stored acceleration is the first step's, from the initial state, where the stress is
+    # zero: it is the viscous acceleration alone, linear in c (beta = 0)
+    a_plain, a_floored = first.field("acceleration"), floored.field("acceleration")
+    assert np.abs(a_plain).max() > 0
+    assert np.allclose(a_floored, 3.0 * a_plain, rtol=1e-6, atol=1e-9 * np.abs(a_plain).max())

@@ -84,7 +84,8 @@ def for_scene(scene) -> dict | None:
     if config["column"].get("base", {}).get("condition", "no_slip") != "no_slip":
         return None
     defaults = fill_defaults({})["numerics"]
-    physics = ("kernel", "h_over_dx", "cfl", "viscosity_alpha", "viscosity_beta", "artificial_stress",
+    physics = ("kernel", "h_over_dx", "cfl", "viscosity_alpha", "viscosity_beta", "viscosity_wave_speed_floor",
+               "artificial_stress",
                "gradient_correction", "correction_floor", "damping")
     if any(config["numerics"].get(k) != defaults[k] for k in physics):
         return None

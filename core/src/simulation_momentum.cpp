@@ -1,10 +1,11 @@
 // Simulation<D>::compute_forces: the SPH momentum equation of Bui et al. (2008), Eq. 37:
 // dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 + Pi_ij I + f_ij^n (R_i + R_j)) . grad_i W_ij + g, with Monaghan's artificial viscosity Pi_ij
-// (Monaghan 1992) and the artificial stress R (simulation_artificial_stress.cpp); a wall dummy's
+// (Monaghan 1992; its wave speed the models' c_i, or max(c_i, floor) as a diagnostic) and the artificial stress R (simulation_artificial_stress.cpp); a wall dummy's
 // pair adds the Coulomb friction its wall carries (simulation_walls.cpp). The powers of each term
 // are booked per particle for the energy ledger. Gather style: each i writes only its own rows.
 #include "sphsand/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sphsand/parallel.hpp"
@@ -27,15 +28,24 @@ void Simulation<D>::compute_forces() {
     const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>() / (rho * rho);
     Eigen::Map<MatD<D>>(stress_over_rho2_.data() + D * D * i) = s;
   });
+  // the viscosity's wave speeds: the models' own, or with the scene's floor (a diagnostic)
+  const Real* wave_speed = p_.wave_speed.data();
+  if (const Real floor = spec_.numerics.viscosity_wave_speed_floor; floor > 0) {
+    viscosity_wave_speed_.resize(p_.n_total);
+    for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
+      viscosity_wave_speed_[i] = std::max(p_.wave_speed[i], floor);
+    });
+    wave_speed = viscosity_wave_speed_.data();
+  }
   // the scene chooses the artificial-stress form once; the pair loop does not ask
-  if (!as) force_loop<ArtificialStress::off>();
-  else if (spec_.numerics.artificial_stress_exponent == 4.0) force_loop<ArtificialStress::fourth_power>();
-  else force_loop<ArtificialStress::any_power>();
+  if (!as) force_loop<ArtificialStress::off>(wave_speed);
+  else if (spec_.numerics.artificial_stress_exponent == 4.0) force_loop<ArtificialStress::fourth_power>(wave_speed);
+  else force_loop<ArtificialStress::any_power>(wave_speed);
 }
 
 template <int D>
 template <typename Simulation<D>::ArtificialStress Form>
-void Simulation<D>::force_loop() {
+void Simulation<D>::force_loop(const Real* wave_speed) {
   constexpr bool with_artificial_stress = Form != ArtificialStress::off;
   const Numerics& nm = spec_.numerics;
   const Real h = h_, eta2 = 0.01 * h_ * h_;
@@ -81,7 +91,7 @@ void Simulation<D>::force_loop() {
       Vec<D> a_pair_visc = Vec<D>::Zero();
       if (vr < 0) {
         const Real mu = h * vr / (dx.squaredNorm() + eta2);
-        const Real c_bar = 0.5 * (p_.wave_speed[i] + p_.wave_speed[j]);
+        const Real c_bar = 0.5 * (wave_speed[i] + wave_speed[j]);
         const Real rho_bar = 0.5 * (rho_i + rho_j);
         const Real pi = (-nm.viscosity_alpha * c_bar * mu + nm.viscosity_beta * mu * mu) / rho_bar;
         a_pair_visc = -p_.mass[j] * pi * grad;

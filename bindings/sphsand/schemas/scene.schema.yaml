@@ -222,6 +222,7 @@ $defs:
       time_step: {unit: "s", type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null, description: "fixed time step (s) instead of the adaptive one (cfl, force_factor, max_dt); checked every step against the acoustic limit h/(c+|v|): the run stops (refused at the start) when it exceeds it"}
       viscosity_alpha: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.1, description: "Monaghan artificial viscosity, linear term (-)"}
       viscosity_beta: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.0, description: "Monaghan artificial viscosity, quadratic term (-)"}
+      viscosity_wave_speed_floor: {unit: "m/s", type: number, minimum: 0, maximum: 10000, default: 0.0, description: "floor of the wave speed in the artificial viscosity, c_i -> max(c_i, floor) (m/s; 0 = none): a diagnostic that holds the viscosity of the free-surface particles while a model's stiffness floor changes; the time step keeps the model's own wave speed"}
       artificial_stress: {type: boolean, default: false, description: "the artificial stress of Gray, Monaghan & Swift (2001) against the tensile instability"}
       artificial_stress_epsilon: {unit: "-", type: number, minimum: 0, maximum: 1, default: 0.3, description: "its factor epsilon (-)"}
       artificial_stress_exponent: {unit: "-", type: number, minimum: 1, maximum: 10, default: 4.0, description: "its exponent n on W(r) / W(dx) (-)"}

@@ -24,6 +24,10 @@ struct Numerics {
   Real time_step = 0.0;
   Real viscosity_alpha = 0.1;     ///< Monaghan artificial viscosity, linear term
   Real viscosity_beta = 0.0;      ///< quadratic term
+  /// Floor of the wave speed the viscosity uses, c_i -> max(c_i, floor) (m/s); 0 = none. For
+  /// separating what a model's stiffness floor does through the viscosity from what it does
+  /// through the material; the time step keeps the model's own c_i.
+  Real viscosity_wave_speed_floor = 0.0;
   bool artificial_stress = false; ///< Gray, Monaghan & Swift (2001)
   Real artificial_stress_epsilon = 0.3;
   Real artificial_stress_exponent = 4.0;

@@ -123,8 +123,9 @@ class Simulation {
   void compute_forces();
   /// The artificial-stress form of the force loop, fixed at compile time.
   enum class ArtificialStress { off, fourth_power, any_power };
+  /// `wave_speed`: the c_i of the artificial viscosity (the models', or floored).
   template <ArtificialStress Form>
-  void force_loop();
+  void force_loop(const Real* wave_speed);
   void compute_artificial_stress();
   void compute_velocity_gradient(RowBlock<D * D>& L);
   template <bool Corrected>
@@ -151,6 +152,7 @@ class Simulation {
   RowBlock<D * D> stress_over_rho2_;   ///< sigma_i / rho_i^2, D x D, for the force loop
   RowBlock<D * D> grad_v_;
   Column volume_;                      ///< m_i / rho_i, for the velocity-gradient pass
+  Column viscosity_wave_speed_;        ///< max(c_i, numerics.viscosity_wave_speed_floor), when set
   Column density_rate_;                ///< D rho_i / Dt of the SPH continuity equation
   /// per dummy (row w - n_soil): a Coulomb wall's friction shear over rho_w^2 (a tangential
   /// vector) and whether it sticks (fill_walls decides, the velocity-only refill reads)
