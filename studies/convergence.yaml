@@ -33,6 +33,7 @@ variants:
   - {name: dx5_min_pressure10_viscosity_floor, description: "p_min at 10 Pa with the viscosity's wave speed floored at 36 m/s (SIMSAND's c at 100 Pa, e = 0.95): the floor's route through the material alone", set: {material.parameters.min_pressure: 10.0, numerics.viscosity_wave_speed_floor: 36.0}, aspect_ratio: [1.5, 7.0]}
   - {name: dx5_viscosity_floor, description: "the viscosity's wave speed floored at 36 m/s at the default p_min of 100 Pa (the control of the variant above)", set: {numerics.viscosity_wave_speed_floor: 36.0}, aspect_ratio: [1.5, 7.0]}
   - {name: dx10_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes)", spacing: 0.010, dimension: 3, aspect_ratio: [1.5]}
+  - {name: dx10_3d_side_walls, description: "the 5 cm slab between Coulomb side walls (mu = tan(phi_c/2)) at 10 mm", spacing: 0.010, dimension: 3, column: {side_walls: {condition: coulomb}}, aspect_ratio: [1.5]}
   - {name: dx5_3d, description: "the paper's 3D slab (5 cm thick, symmetry planes) at 5 mm", dimension: 3, aspect_ratio: [1.5]}
   - {name: dx5_3d_side_walls, description: "the 5 cm slab between Coulomb side walls (mu = tan(phi_c/2)), as in a quasi-2D experiment", dimension: 3, column: {side_walls: {condition: coulomb}}, aspect_ratio: [1.5]}
   # the number of steps: twice the default CFL factor 0.2

@@ -21,7 +21,7 @@ def smoothstep(t, duration):
     return 3 * s**2 - 2 * s**3  # speed 0 at both ends, peak at duration / 2
 
 
-def grid(duration=3.5, flip_runout_at=None, gate=None, uplift=0.02):
+def grid(duration=3.5, flip_runout_at=None, gate=None, uplift=0.02, tongue_at=None):
     """A grid that behaves as the paper says: S-shaped runouts peaking at duration / 2 and still
     from `duration` on; runout up and height down with e0 at a > 1.15, the top kept at a < 1.15;
     an early uplift that falls with e0 (h/di units)."""
@@ -36,6 +36,9 @@ def grid(duration=3.5, flip_runout_at=None, gate=None, uplift=0.02):
             bump = uplift * (1.05 - e0) / 0.3 * np.where(T < 0.8, np.sin(np.pi * T / 0.8), 0.0)
             runout[i, k] = final * step
             height[i, k] = a - (a - h_final) * smoothstep(T - 0.8, duration - 0.8) + bump  # falls after the bump
+    wide = runout[..., -1].copy()
+    if tongue_at is not None:  # a tongue beyond a gap of 3-6 dx at e0 = 0.85: the wide front reaches it
+        wide[A.index(tongue_at), E0.index(0.85)] *= 1.3
     tc = np.sqrt(np.array(A) * 0.1 / paper_claims.G)
     scene = {"scene": "column", "spacing": SPACING}
     if gate:
@@ -43,6 +46,7 @@ def grid(duration=3.5, flip_runout_at=None, gate=None, uplift=0.02):
     return xr.Dataset(
         {"runout": (("aspect_ratio", "e0", "t"), runout), "height": (("aspect_ratio", "e0", "t"), height),
          "runout_final": (("aspect_ratio", "e0"), runout[..., -1]),
+         "runout_final_wide": (("aspect_ratio", "e0"), wide),
          "height_final": (("aspect_ratio", "e0"), height[..., -1]),
          "tc": (("aspect_ratio", "e0"), np.repeat(tc[:, None], len(E0), axis=1)),
          "spacing": (("aspect_ratio", "e0"), np.full((len(A), len(E0)), SPACING)),
@@ -115,3 +119,21 @@ def test_failed_points_are_left_out():
 def test_settle_time(series, expected):
     t = np.arange(6) * 0.05
     assert paper_claims.settle_time(t, np.array(series, float), 3.0) == pytest.approx(expected)
+
+
+def test_an_order_that_turns_on_a_tongue_is_told_apart():
+    table = paper_claims.claims(grid(tongue_at=7.0))
+    r = row(table, "a > 1.15: the denser column runs out less")
+    assert (r.met, r.of, r.met_wide_gap) == (3, 3, 2)  # by the record's front it holds, not by the wider gap
+    assert np.isnan(row(table, "a > 1.15: the denser column stands higher").met_wide_gap)  # not a runout claim
+
+
+def test_a_wider_gap_takes_in_a_parted_tongue():
+    from sphsand.probes import GAP, WIDE_GAP, connected_extent
+
+    dx = 0.01
+    body = np.arange(0.0, 0.2, dx)
+    tongue = 0.2 + 4 * dx + np.arange(0.0, 0.05, dx)  # parted from the body by 4 dx
+    x = np.concatenate([body, tongue])
+    assert connected_extent(x, 0.0, dx, GAP) == pytest.approx(body[-1] + dx / 2)
+    assert connected_extent(x, 0.0, dx, WIDE_GAP) == pytest.approx(tongue[-1] + dx / 2)

@@ -86,6 +86,9 @@ def test_combined_dataset_structure(tiny_result):
         assert np.allclose(ds.height_lube, [0.5, 1.0])
         # at the release only the geostatic settlement has moved the particles (micrometres)
         assert np.all(np.abs(ds.runout.isel(t=0)) < 1e-3) and np.all(np.isfinite(ds.runout_final))
+        # the front by a wider gap reaches at least as far
+        assert ds.runout_final_wide.dims == ("aspect_ratio", "e0")
+        assert np.all(ds.runout_final_wide >= ds.runout_final - 1e-12)
         for name in ds.data_vars:
             assert "long_name" in ds[name].attrs, name
         assert ds.t.attrs["units"] == "1"

@@ -61,6 +61,9 @@ def deviation_table(full) -> pd.DataFrame:
                         f"{what}_order": float(q.convergence_order.sel(quantity=what)),
                         f"{what}_flag": FLAGS[int(q.convergence_flag.sel(quantity=what))],
                     })
+            if "runout_final_wide" in p:  # the front by a wider gap: the measure's own uncertainty
+                extra["runout_wide"] = float(p.runout_final_wide)
+                extra["runout_wide_deviation"] = float(p.runout_final_wide) / lube_runout(float(a)) - 1.0
             for what in ("runout", "height"):
                 if f"{what}_expected_error" in p and "runout_limit" not in full:
                     expected = float(p[f"{what}_expected_error"])

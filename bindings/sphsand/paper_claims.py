@@ -14,7 +14,10 @@ The paper's claims, in its words where they are short:
   - the channel (their Fig. 5): "the higher the initial density ... the longer the runout".
 
 column_measures() gives per column what the claims are judged on; claims() one row per claim
-with the measured range, the criterion and the number of slices that meet it. The criteria are
+with the measured range, the criterion and the number of slices that meet it; for the claims on
+the runout also how many meet it with the front taken by gaps twice as wide
+(`runout_final_wide`, sphsand.probes): an order that holds by one gap and not by the other
+turns on a thin tongue of the deposit, not on its body. The criteria are
 the paper's words made measurable, written out in each row; a difference between densities
 that is smaller than the study's round-off spread decides nothing, so read an ordering
 together with docs/validation.md's spread at the study's spacing.
@@ -94,6 +97,7 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
             rows.append({
                 "aspect_ratio": float(a), "e0": float(e0),
                 "runout_final": final, "height_final": float(p.height_final),
+                "runout_final_wide": float(p.runout_final_wide) if "runout_final_wide" in p else np.nan,
                 "t_peak_speed": float(tt[peak]),
                 "start_speed_share": float(speed[0] / speed[peak]) if speed[peak] > 0 else np.nan,
                 "rest_speed_share": float(abs(speed[moving][-1]) / speed[peak]) if speed[peak] > 0 else np.nan,
@@ -136,16 +140,27 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
     m = column_measures(ds)
     rows = []
 
-    def add(claim, criterion, measured, met, total, misses=""):
+    def add(claim, criterion, measured, met, total, misses="", met_wide=np.nan):
         rows.append({"claim": claim, "criterion": criterion, "measured": measured,
-                     "met": met, "of": total, "holds": bool(total) and met == total, "exceptions": misses})
+                     "met": met, "of": total, "holds": bool(total) and met == total, "exceptions": misses,
+                     "met_wide_gap": met_wide})
+
+    wide = bool(m.get("runout_final_wide", pd.Series(dtype=float)).notna().all()) and not m.empty
+
+    def orders(by, along, what, increasing, where):
+        """_orders, and for the runout the count with the front by the wider gap too."""
+        met, total, misses = _orders(m, by, along, what, increasing, where)
+        met_wide = (_orders(m, by, along, "runout_final_wide", increasing, where)[0]
+                    if what == "runout_final" and wide else np.nan)
+        return met, total, misses, met_wide
 
     if m.empty:
-        return pd.DataFrame(rows, columns=["claim", "criterion", "measured", "met", "of", "holds", "exceptions"])
+        return pd.DataFrame(rows, columns=["claim", "criterion", "measured", "met", "of", "holds", "exceptions",
+                                           "met_wide_gap"])
     if channel:
-        met, total, misses = _orders(m, "aspect_ratio", "e0", "runout_final", False, lambda s: s > -np.inf)
+        met, total, misses, met_wide = orders("aspect_ratio", "e0", "runout_final", False, lambda s: s > -np.inf)
         add("channel: the denser sand runs out farther (Fig. 5)", "final runout falls as e0 grows",
-            " / ".join(f"{v:.3f}" for v in m.sort_values("e0").runout_final), met, total, misses)
+            " / ".join(f"{v:.3f}" for v in m.sort_values("e0").runout_final), met, total, misses, met_wide)
         return pd.DataFrame(rows)
     n = len(m)
     gate = (fill_defaults(study.get("scene", {"scene": "column"})).get("column") or {}).get("gate", {})
@@ -168,19 +183,19 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
         "; ".join(f"a = {r.aspect_ratio:g}, e0 = {r.e0:g}: {r.t_rest:.2f}" for r in m[~ceased].itertuples()))
     everywhere = lambda s: s > -np.inf  # noqa: E731
     for what in ("runout_final", "height_final"):
-        met, total, misses = _orders(m, "e0", "aspect_ratio", what, True, everywhere)
+        met, total, misses, met_wide = orders("e0", "aspect_ratio", what, True, everywhere)
         add(f"same e0: the {what.split('_')[0]} grows with a", f"final {what.split('_')[0]} rises with a at every e0",
-            f"{total} values of e0", met, total, misses)
+            f"{total} values of e0", met, total, misses, met_wide)
     tall, low = (lambda s: s > 1.15), (lambda s: s < 1.15)
-    met, total, misses = _orders(m, "aspect_ratio", "e0", "runout_final", True, tall)
+    met, total, misses, met_wide = orders("aspect_ratio", "e0", "runout_final", True, tall)
     add("a > 1.15: the denser column runs out less", "final runout rises with e0 at every a > 1.15",
-        f"{total} aspect ratios", met, total, misses)
+        f"{total} aspect ratios", met, total, misses, met_wide)
     met, total, misses = _orders(m, "aspect_ratio", "e0", "height_final", False, tall)
     add("a > 1.15: the denser column stands higher", "final height falls as e0 grows at every a > 1.15",
         f"{total} aspect ratios", met, total, misses)
-    met, total, misses = _orders(m, "aspect_ratio", "e0", "runout_final", True, low)
+    met, total, misses, met_wide = orders("aspect_ratio", "e0", "runout_final", True, low)
     add("a < 1.15: the runout grows with e0", "final runout rises with e0 at every a < 1.15",
-        f"{total} aspect ratios", met, total, misses)
+        f"{total} aspect ratios", met, total, misses, met_wide)
     short = m[m.aspect_ratio < 1.15]
     kept = short.top_loss_spacings <= 1.0
     add("a < 1.15: the top stays at its initial height", "final height within one particle spacing of hi",

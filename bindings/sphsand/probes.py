@@ -6,6 +6,9 @@ Flow front d and deposit height h (documented definition, robust to flying parti
   dx/2 (the particle's half width). An isolated particle thrown ahead of the front is thus beyond
   a gap and does not count. h is defined the same way along the vertical axis, from the base.
   At t = 0 this gives exactly d = di and h = hi for a lattice-filled column.
+  A front that thins to a line of particles parts at gaps near `gap`, so the record also keeps
+  the final runout by a gap twice as wide (`runout_final_wide`): where the two differ, the
+  runout of that run is only known to within their difference (a deposit's tongue, not its body).
 """
 
 from __future__ import annotations
@@ -33,7 +36,12 @@ def failure_line(initial: np.ndarray, eps_d: np.ndarray, spacing: float, thresho
     return xs, zs
 
 
-def connected_extent(coord: np.ndarray, origin: float, spacing: float, gap_factor: float = 3.0) -> float:
+#: the gap (in spacings) of the record's runout and height, and the wider one of runout_final_wide
+GAP = 3.0
+WIDE_GAP = 6.0
+
+
+def connected_extent(coord: np.ndarray, origin: float, spacing: float, gap_factor: float = GAP) -> float:
     """Distance from `origin` to the end of the gap-free run of `coord` that starts at the origin."""
     c = np.sort(np.asarray(coord) - origin)
     c = c[c >= -spacing]
@@ -69,6 +77,10 @@ class CollapseProbe(BaseProbe):
         self.di = geo["di"]
         self.axis, self.sign = geo.get("axis", 0), geo.get("sign", 1.0)  # the flow axis (a custom scene's probe)
         self.dx = scene.config["spacing"]
+
+    def runout(self, positions: np.ndarray, gap_factor: float = GAP) -> float:
+        """(d - di)/di of material positions, d the connected extent with gaps of gap_factor dx."""
+        return (connected_extent(self.sign * positions[:, self.axis], self.origin_x, self.dx, gap_factor) - self.di) / self.di
 
     def __call__(self, sim: Simulation) -> dict:
         out = super().__call__(sim)

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from . import _core, __version__, accuracy
+from . import _core, __version__, accuracy, probes
 
 SERIES_META = {
     "runout": ("1", "normalized runout (d - di)/di"),
@@ -58,6 +58,12 @@ def build(outcome) -> xr.Dataset:
         if name in ds:
             ds[f"{name}_final"] = ((), float(ds[name].values[-1]) if ds.sizes["t"] else np.nan,
                                    {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
+    probe = probes.for_scene(scene)
+    if "runout_final" in ds and isinstance(probe, probes.CollapseProbe):
+        ds["runout_final_wide"] = ((), probe.runout(np.asarray(sim.position), probes.WIDE_GAP), {
+            "units": "1", "long_name": f"final normalized runout, the front by gaps of {probes.WIDE_GAP:g} spacings",
+            "comment": f"runout_final takes gaps of {probes.GAP:g}; where the two differ the front is a thin "
+                       "tongue that parts, and the runout is known only to within their difference"})
     ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
     expected = accuracy.for_scene(scene)
     if expected is not None and "runout_final" in ds:

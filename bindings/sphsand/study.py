@@ -20,7 +20,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, checkpoint, io, richardson, runner
+from . import _core, __version__, checkpoint, io, probes, richardson, runner
 from .config import ConfigError, fill_defaults, model_schemas, read_yaml, validate
 from .materials import parameter_names
 from .resolve import resolve
@@ -331,6 +331,22 @@ def _series_on_grid(ds: xr.Dataset, name: str, t: np.ndarray) -> np.ndarray:
     return out
 
 
+def _wide_runout(ds: xr.Dataset, run: xr.Dataset) -> float:
+    """The record's runout_final_wide; for a record written before it existed, the same from its
+    last snapshot when that is the final state; NaN otherwise."""
+    if "runout_final_wide" in run:
+        return float(run["runout_final_wide"])
+    if "position" not in run or "snapshot_t" not in run or not run.sizes.get("t"):
+        return np.nan
+    if abs(float(run.snapshot_t.values[-1]) - float(run.t.values[-1])) > 1e-9:
+        return np.nan
+    probe = probes.for_scene(resolve(json.loads(ds.attrs["scene"])))
+    if not isinstance(probe, probes.CollapseProbe):
+        return np.nan
+    x = run.position.isel(snapshot=-1).values
+    return probe.runout(x[np.isfinite(x).all(axis=1)], probes.WIDE_GAP)
+
+
 def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     """results/<study>/collapse.nc: dims (aspect_ratio, e0, t), with a leading `variant` dim when
     the study has variants (points a variant skips are 'missing' with NaN values)."""
@@ -341,7 +357,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     shape = (len(v_vals), len(a_vals), len(e_vals))
     series = {k: np.full(shape + (t.size,), np.nan) for k in ("runout", "height", "kinetic_energy")}
     finals = {k: np.full(shape, np.nan) for k in ("runout_final", "height_final", "runout_expected_error",
-                                                   "height_expected_error")}
+                                                   "height_expected_error", "runout_final_wide")}
     meta_f = {k: np.full(shape, np.nan) for k in ("spacing", "wall_time", "tc")}
     meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed", "dimension")}
     reason = np.full(shape, "missing", dtype=object)
@@ -361,6 +377,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         if not failed:
             finals["runout_final"][key] = float(run["runout_final"])
             finals["height_final"][key] = float(run["height_final"])
+            finals["runout_final_wide"][key] = _wide_runout(ds, run)
             for name in ("runout_expected_error", "height_expected_error"):
                 if name in run:
                     finals[name][key] = float(run[name])
@@ -393,6 +410,11 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     out_ds["kinetic_energy"] = (dims3, series["kinetic_energy"], {"units": "J", "long_name": "kinetic energy (per metre in 2D)"})
     out_ds["runout_final"] = (dims2, finals["runout_final"], {"units": "1", "long_name": "final normalized runout"})
     out_ds["height_final"] = (dims2, finals["height_final"], {"units": "1", "long_name": "final normalized deposit height"})
+    if np.isfinite(finals["runout_final_wide"]).any():
+        out_ds["runout_final_wide"] = (dims2, finals["runout_final_wide"], {
+            "units": "1", "long_name": f"final normalized runout, the front by gaps of {probes.WIDE_GAP:g} spacings",
+            "comment": "where it differs from runout_final the front is a thin tongue that parts: the runout is "
+                       "known only to within the difference"})
     for what in ("runout", "height"):
         if np.isfinite(finals[f"{what}_expected_error"]).any():
             out_ds[f"{what}_expected_error"] = (dims2, finals[f"{what}_expected_error"], {
