@@ -245,6 +245,17 @@ def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
         assert estimated_core_seconds(study, *point) / 60 / study["threads"] < minutes < 24 * 60, label
 
 
+def test_cost_model_counts_a_3d_slab_by_its_particles_and_their_cost():
+    """A 3D slab's estimate: the 2D column's times its particles across the slab times the cost
+    of a 3D particle-step over a 2D one (measured, sphsand.study.PARTICLE_STEP_COST_3D)."""
+    from sphsand.study import PARTICLE_STEP_COST_3D, estimated_core_seconds, load_study
+
+    study = load_study(ROOT / "studies/convergence.yaml")
+    plane, slab = (estimated_core_seconds(study, 1.5, 0.95, v) for v in ("dx5", "dx5_3d"))
+    assert slab == pytest.approx(plane * PARTICLE_STEP_COST_3D * 0.05 / 0.005)
+    assert 4.0 <= PARTICLE_STEP_COST_3D <= 8.1  # the measured range
+
+
 def test_status_works_from_any_directory(tmp_path):
     """The study schema ships with the package: `sphsand status` needs no repository around it."""
     r = subprocess.run([sys.executable, "-m", "sphsand", "status", str(ROOT / "studies/quick.yaml"),

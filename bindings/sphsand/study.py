@@ -151,6 +151,10 @@ def _ladder_variants(study: dict) -> list:
 # whole columns. It orders the jobs (longest first) and sizes their cluster runtime.
 STEPS_AT_A1 = 62_000  # at di / dx = 50 and cfl = 0.2 (the steps scale as 1 / cfl)
 PARTICLE_STEPS_PER_CORE_SECOND = 0.86e6
+# A 3D particle-step costs about six 2D ones (four times the neighbours, dummy layers on four
+# sides of the slab): a = 1.5 at 10 mm, 200 steps after the geostatic stage, CPU time on one
+# thread, three interleaved rounds: 5.6 (4.4-8.1) times the 2D column's, with side walls 5.8
+PARTICLE_STEP_COST_3D = 6.0
 
 
 def estimated_core_seconds(study: dict, a: float, e0: float, variant: str | None = None) -> float:
@@ -167,7 +171,7 @@ def estimated_core_seconds(study: dict, a: float, e0: float, variant: str | None
         di = float(scene.get("column", {}).get("base_length", 0.1))
         particles, base, aspect = a * (di / dx) ** 2, di, a
         if int(scene.get("dimension", 2)) == 3:
-            particles *= float(scene["column"].get("slab_thickness", 0.05)) / dx
+            particles *= PARTICLE_STEP_COST_3D * float(scene["column"].get("slab_thickness", 0.05)) / dx
     steps = STEPS_AT_A1 * aspect ** 0.64 * (base / dx) / 50.0 * (0.2 / cfl) * math.sqrt(base / 0.1)
     return particles * steps / PARTICLE_STEPS_PER_CORE_SECOND
 
