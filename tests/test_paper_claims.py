@@ -39,7 +39,7 @@ def grid(duration=3.5, flip_runout_at=None, gate=None, uplift=0.02, tongue_at=No
     wide = runout[..., -1].copy()
     if tongue_at is not None:  # a tongue beyond a gap of 3-6 dx at e0 = 0.85: the wide front reaches it
         wide[A.index(tongue_at), E0.index(0.85)] *= 1.3
-    tc = np.sqrt(np.array(A) * 0.1 / paper_claims.G)
+    tc = np.sqrt(np.array(A) * 0.1 / 9.81)  # di = 0.1 m, the column template's
     scene = {"scene": "column", "spacing": SPACING}
     if gate:
         scene["column"] = {"gate": gate}
@@ -137,3 +137,13 @@ def test_a_wider_gap_takes_in_a_parted_tongue():
     x = np.concatenate([body, tongue])
     assert connected_extent(x, 0.0, dx, GAP) == pytest.approx(body[-1] + dx / 2)
     assert connected_extent(x, 0.0, dx, WIDE_GAP) == pytest.approx(tongue[-1] + dx / 2)
+
+
+def test_a_ladder_is_judged_on_its_finest_rung():
+    coarse = grid(flip_runout_at=3.0).drop_vars("spacing").expand_dims(spacing=[0.004])
+    fine = grid().drop_vars("spacing").expand_dims(spacing=[SPACING])
+    ladder = xr.concat([coarse, fine], dim="spacing")
+    ladder.attrs = fine.attrs
+    table = paper_claims.claims(ladder)
+    assert row(table, "a > 1.15: the denser column runs out less").holds  # the coarse rung's flip is not read
+    assert (table.met == paper_claims.claims(grid()).met).all()

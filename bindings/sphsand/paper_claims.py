@@ -33,7 +33,6 @@ import xarray as xr
 
 from .config import fill_defaults
 
-G = 9.81  # the templates' gravity (m/s^2): di = g tc^2 / a
 
 #: |runout - final| within this share of the final runout from then on: the collapse has ceased
 SETTLED = 0.01
@@ -44,6 +43,14 @@ UPLIFT_WINDOW = 1.0
 #: the front speed is a centred mean over this window (t/tc): the front measure (the connected
 #: extent, sphsand.probes) jumps when a thin tongue parts from the deposit or joins it again
 SMOOTHING = 0.25
+
+
+def reference_length(ds: xr.Dataset) -> float:
+    """di of the study's template (m): the column's base length or the channel's length."""
+    scene = dict(json.loads(ds.attrs.get("study", "{}")).get("scene", {"scene": "column"}))
+    block = "channel" if scene.get("scene") == "channel" else "column"
+    scene.setdefault(block, {})  # the template's block with its defaults filled
+    return float(fill_defaults(scene)[block]["length" if block == "channel" else "base_length"])
 
 
 def _ok(ds: xr.Dataset, a: float, e0: float) -> bool:
@@ -74,7 +81,12 @@ def smoothed_speed(t: np.ndarray, series: np.ndarray, window: float = SMOOTHING)
 def column_measures(ds: xr.Dataset) -> pd.DataFrame:
     """Per column: the final runout and height, the time of the peak front speed, the front
     speed at the start and at rest against the peak, the time the runout settles, the early
-    uplift of the height and the height lost at the top, in particle spacings."""
+    uplift of the height and the height lost at the top, in particle spacings (from the height
+    at t = 0, after the geostatic stage). On a spacing ladder, of its finest rung."""
+    from .study import finest
+
+    ds = finest(ds)
+    di = reference_length(ds)
     t = ds.t.values
     rows = []
     for a in ds.aspect_ratio.values:
@@ -90,7 +102,6 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
             speed = smoothed_speed(tt, runout)
             moving = tt <= rest
             peak = int(np.argmax(np.where(moving, speed, -np.inf)))
-            di = G * float(p.tc) ** 2 / float(a)
             spacing_over_di = float(p.spacing) / di
             early = tt <= UPLIFT_WINDOW
             initial = float(height[0])  # after the geostatic stage, at the gate's removal
@@ -137,7 +148,7 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
     of the slices it applies to meet it."""
     study = json.loads(ds.attrs.get("study", "{}"))
     channel = study.get("scene", {}).get("scene") == "channel"
-    m = column_measures(ds)
+    m = column_measures(ds)  # of the finest rung on a ladder
     rows = []
 
     def add(claim, criterion, measured, met, total, misses="", met_wide=np.nan):
@@ -163,7 +174,7 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
             " / ".join(f"{v:.3f}" for v in m.sort_values("e0").runout_final), met, total, misses, met_wide)
         return pd.DataFrame(rows)
     n = len(m)
-    gate = (fill_defaults(study.get("scene", {"scene": "column"})).get("column") or {}).get("gate", {})
+    gate = fill_defaults({**study.get("scene", {}), "column": study.get("scene", {}).get("column", {})})["column"].get("gate", {})
     gate_note = {"lift": f"gate lifted at {gate.get('speed')} m/s",
                  "slide": f"gate slid away at {gate.get('speed')} m/s (the paper lifted its plate)"}.get(
                      gate.get("mode"), "gate removed at once (the paper lifted its plate)")
