@@ -247,7 +247,7 @@ def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
 
 def test_cost_model_counts_a_3d_slab_by_its_particles_and_their_cost():
     """A 3D slab's estimate: the 2D column's times its particles across the slab times the cost
-    of a 3D particle-step over a 2D one (measured, sphsand.study.PARTICLE_STEP_COST_3D)."""
+    of a 3D particle-step over a 2D one (measured, sphsand.study.PARTICLE_STEP_COST_3D, benchmarks/cost_3d.py)."""
     from sphsand.study import PARTICLE_STEP_COST_3D, estimated_core_seconds, load_study
 
     study = load_study(ROOT / "studies/convergence.yaml")

@@ -152,8 +152,8 @@ def _ladder_variants(study: dict) -> list:
 STEPS_AT_A1 = 62_000  # at di / dx = 50 and cfl = 0.2 (the steps scale as 1 / cfl)
 PARTICLE_STEPS_PER_CORE_SECOND = 0.86e6
 # A 3D particle-step costs about six 2D ones (four times the neighbours, dummy layers on four
-# sides of the slab): a = 1.5 at 10 mm, 200 steps after the geostatic stage, CPU time on one
-# thread, three interleaved rounds: 5.6 (4.4-8.1) times the 2D column's, with side walls 5.8
+# sides of the slab): benchmarks/cost_3d.py, a = 1.5 at 10 mm, CPU time on one thread, three
+# interleaved rounds: 5.6 (4.4-8.1) times the 2D column's, with side walls 5.8
 PARTICLE_STEP_COST_3D = 6.0
 
 
