@@ -1,7 +1,8 @@
 // Simulation<D>::compute_forces: the SPH momentum equation of Bui et al. (2008), Eq. 37:
 // dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 + Pi_ij I + f_ij^n (R_i + R_j)) . grad_i W_ij + g, with Monaghan's artificial viscosity Pi_ij
-// (Monaghan 1992; its wave speed the models' c_i, or max(c_i, floor) as a diagnostic) and the artificial stress R (simulation_artificial_stress.cpp); a wall dummy's
-// pair adds the Coulomb friction its wall carries (simulation_walls.cpp). The powers of each term
+// (Monaghan 1992; its wave speed the models' c_i, or max(c_i, floor) as a diagnostic) and the
+// artificial stress R (simulation_artificial_stress.cpp); a wall dummy's pair adds the Coulomb
+// friction its wall carries (simulation_walls.cpp). The powers of each term
 // are booked per particle for the energy ledger. Gather style: each i writes only its own rows.
 #include "sphsand/simulation.hpp"
 
