@@ -46,8 +46,11 @@ SMOOTHING = 0.25
 
 
 def reference_length(ds: xr.Dataset) -> float:
-    """di of the study's template (m): the column's base length or the channel's length."""
+    """di of the study's scene (m): the column's base length, the channel's length, or a custom
+    scene's probe reference length."""
     scene = dict(json.loads(ds.attrs.get("study", "{}")).get("scene", {"scene": "column"}))
+    if scene.get("scene", "custom") == "custom":
+        return float(scene["probe"]["reference_length"])
     block = "channel" if scene.get("scene") == "channel" else "column"
     scene.setdefault(block, {})  # the template's block with its defaults filled
     return float(fill_defaults(scene)[block]["length" if block == "channel" else "base_length"])
