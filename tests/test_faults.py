@@ -133,3 +133,26 @@ def test_checkpoint_fingerprint_ignores_execution_settings():
     other = {**base, "numerics": {"threads": 2, "max_particles": 10_000}, "run": {"checkpoint_interval": 5.0}}
     assert checkpoint.fingerprint(resolve(other)) == fp
     assert checkpoint.fingerprint(resolve({**base, "spacing": 0.025})) != fp
+
+
+def test_a_termination_as_a_snapshot_is_taken_resumes_with_it(tmp_path, monkeypatch):
+    """SIGTERM can arrive just as advance reaches a snapshot time, before the snapshot is taken:
+    the checkpoint then stands at that time without it, and the resumed run takes it (it used to
+    skip it for good)."""
+    from sphsand import record
+
+    reference = record.build(runner.run(resolve(SCENE), threads=1))
+    ck = tmp_path / "ck.npz"
+    real = runner.probes_mod.snapshot
+
+    def terminated_at_first(sim):
+        monkeypatch.setattr(runner.probes_mod, "snapshot", real)
+        raise runner.Terminated("as the snapshot is taken")
+
+    monkeypatch.setattr(runner.probes_mod, "snapshot", terminated_at_first)
+    with pytest.raises(runner.Terminated):
+        runner.run(resolve(SCENE), threads=1, checkpoint=ck)
+    assert ck.exists()
+    resumed = runner.run(resolve(SCENE), threads=1, checkpoint=ck)
+    assert resumed.resumed
+    assert_same_bits(reference, record.build(resumed))

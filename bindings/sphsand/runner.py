@@ -12,6 +12,7 @@ The record is an xarray Dataset (see :mod:`sphsand.record`), written atomically 
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 import time as wallclock
@@ -91,6 +92,29 @@ class Terminated(Exception):
     writes a checkpoint of the current step before letting it propagate."""
 
 
+@contextlib.contextmanager
+def sigterm_deferred():
+    """Holds SIGTERM back while the run's bookkeeping (snapshots, series, output counter, rest
+    test) changes, so that a checkpoint written on SIGTERM never holds half of it; the signal is
+    delivered when the block ends. Where signal masks do not exist, a no-op."""
+    import signal
+
+    mask = getattr(signal, "pthread_sigmask", None)
+    if mask is None:
+        yield
+        return
+    mask(signal.SIG_BLOCK, {signal.SIGTERM})
+    try:
+        yield
+    finally:
+        mask(signal.SIG_UNBLOCK, {signal.SIGTERM})
+
+
+def _taken(snapshots: list, t: float) -> bool:
+    """Whether a snapshot at time t (s) is already in the list (advance lands on t to round-off)."""
+    return any(abs(s["time"] - t) <= 1e-9 * max(1.0, abs(t)) for s in snapshots)
+
+
 def terminate_on_sigterm() -> None:
     """Turns SIGTERM into :class:`Terminated` (checked by the engine between steps)."""
     import signal
@@ -164,39 +188,41 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
         # the engine checks the energy every step from here (probes.energy_scale: m g H)
         sim.engine.arm_energy_guard(release_pe, series.values["kinetic_energy"][0],
                                     run_cfg["energy_growth_limit"], probes_mod.energy_scale(sim))
-        while True:
+        # SIGTERM raises Terminated inside advance (between steps) or as advance returns, where
+        # the bookkeeping is whole; the bookkeeping itself runs with SIGTERM held back. A
+        # snapshot time that advance reached without its snapshot is taken on resuming.
+        while "stopped" not in state:
             t_next = min((state["k"] + 1) * dt_out, t_end)
-            pending = [t for t in snap_times if sim.time < t < t_next - 1e-12]
-            for ts in pending:
+            for ts in [t for t in snap_times if t < t_next - 1e-12 and not _taken(snapshots, t)]:
                 sim.advance(ts, progress=progress)
-                snapshots.append(probes_mod.snapshot(sim))
+                with sigterm_deferred():
+                    snapshots.append(probes_mod.snapshot(sim))
             sim.advance(t_next, progress=progress, max_steps=run_cfg["max_steps"] - sim.steps)
-            if any(abs(t_next - ts) < 1e-12 for ts in snap_times):
-                snapshots.append(probes_mod.snapshot(sim))
-            state["k"] += 1
-            values = probe(sim)
-            series.add(sim.time, **values)
-            if hasattr(progress, "sample"):
-                progress.sample({"t": sim.time, **values})
-            if sim.steps >= run_cfg["max_steps"]:
-                stop_reason = "max_steps"
-                break
-            released = release_pe - values["potential_energy"]
-            if rest is not None and released > 0:
-                if values["kinetic_energy"] < rest["fraction"] * released:
+            with sigterm_deferred():
+                if any(abs(t_next - ts) < 1e-12 for ts in snap_times) and not _taken(snapshots, t_next):
+                    snapshots.append(probes_mod.snapshot(sim))
+                state["k"] += 1
+                values = probe(sim)
+                series.add(sim.time, **values)
+                if hasattr(progress, "sample"):
+                    progress.sample({"t": sim.time, **values})
+                released = release_pe - values["potential_energy"]
+                if sim.steps >= run_cfg["max_steps"]:
+                    state["stopped"] = "max_steps"
+                elif rest is not None and released > 0 and values["kinetic_energy"] < rest["fraction"] * released:
                     if state["quiet_since"] is None:
                         state["quiet_since"] = sim.time
                     if sim.time - state["quiet_since"] >= rest["hold_time"] - 1e-12:
-                        stop_reason = "rest"
-                        break
-                else:
+                        state["stopped"] = "rest"
+                elif rest is not None and released > 0:
                     state["quiet_since"] = None
-            if sim.time >= t_end - 1e-12:
-                stop_reason = "t_end"
-                break
-            if checkpoint and interval > 0 and wallclock.perf_counter() - last_checkpoint >= interval:
-                save_checkpoint()
-                last_checkpoint = wallclock.perf_counter()
+                if "stopped" not in state and sim.time >= t_end - 1e-12:
+                    state["stopped"] = "t_end"
+                if ("stopped" not in state and checkpoint and interval > 0
+                        and wallclock.perf_counter() - last_checkpoint >= interval):
+                    save_checkpoint()
+                    last_checkpoint = wallclock.perf_counter()
+        stop_reason = state["stopped"]
     except Terminated:
         if checkpoint and state["release_pe"] is not None:
             save_checkpoint()
