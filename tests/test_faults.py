@@ -55,14 +55,17 @@ def test_killed_run_resumes_bitwise(reference, sig):
     rc = proc.wait()
     assert rc == (-9 if sig == signal.SIGKILL else 143), proc.stderr.read()
     assert ck.exists() and not out.exists()
-    assert not [p for p in d.iterdir() if p.name.startswith(f".{out.name}")]  # no half-written record
+    # no half-written record (a SIGKILL during a checkpoint write may leave the checkpoint's own
+    # temporary file, which the finished run removes below)
+    assert not [p for p in d.iterdir() if p.name.startswith(f".{out.name}.") and not p.name.startswith(f".{ck.name}.")]
     # resumed on two threads: the engine's results do not depend on the thread count
     r = subprocess.run(cli(d / "scene.yaml", "--out", out, threads=2), capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     back = io.open_record(out)
     assert back.attrs["resumed"] == 1
     assert_same_bits(ref, back)
-    assert not ck.exists()  # removed once the record is written
+    assert not ck.exists()  # removed once the record is written, with any temporary file of it
+    assert not [p for p in d.iterdir() if p.name.startswith(f".{out.name}")]
 
 
 def test_checkpoint_round_trip_in_process(tmp_path):

@@ -262,6 +262,10 @@ def run_and_record(scene, out=None, progress=None, threads: int | None = None, c
     if checkpoint is not None:
         from pathlib import Path
 
-        Path(checkpoint).unlink(missing_ok=True)
+        path = Path(checkpoint)
+        path.unlink(missing_ok=True)
+        # a checkpoint write cut by SIGKILL leaves its temporary file (io.atomic_target's name)
+        for stray in path.parent.glob(f".{path.name}.*.tmp"):
+            stray.unlink(missing_ok=True)
     return outcome, ds
 
