@@ -57,22 +57,14 @@ target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
 target_compile_options(sphsand_core PRIVATE -fno-math-errno)
 
 # the engine's git revision, baked in at build time (the run record carries it)
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SPHSAND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no -- core bindings CMakeLists.txt
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE _dirty ERROR_QUIET)
-if(NOT SPHSAND_GIT_REVISION)
-  set(SPHSAND_GIT_REVISION "unknown")
-elseif(_dirty)
-  set(SPHSAND_GIT_REVISION "${SPHSAND_GIT_REVISION}-dirty")
-endif()
 
 pybind11_add_module(_core MODULE
   bindings/module.cpp
   bindings/convert.cpp
   bindings/register_simulation.cpp
   bindings/register_models.cpp
-  bindings/register_tools.cpp)
+  bindings/register_tools.cpp
+  bindings/revision.cpp)
 target_link_libraries(_core PRIVATE sphsand_core)
 
 # the engine's identity: a hash of its sources and build options (cmake/engine_identity.cmake),
@@ -93,6 +85,15 @@ add_custom_target(sphsand_engine_identity
   COMMENT "engine identity"
   VERBATIM)
 add_dependencies(_core sphsand_engine_identity)
+# the git revision, taken at every build (cmake/git_revision.cmake), not only at configure time
+set(SPHSAND_REVISION_HEADER ${CMAKE_BINARY_DIR}/generated/sphsand_git_revision.hpp)
+add_custom_target(sphsand_git_revision
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -DOUTPUT=${SPHSAND_REVISION_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${SPHSAND_REVISION_HEADER}
+  COMMENT "git revision"
+  VERBATIM)
+add_dependencies(_core sphsand_git_revision)
 target_include_directories(_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(_core PRIVATE SPHSAND_BUILD_OPTIONS="${SPHSAND_BUILD_OPTIONS_TEXT}")
 if(SPHSAND_NATIVE)
@@ -101,6 +102,5 @@ if(SPHSAND_NATIVE)
   target_compile_options(sphsand_core PRIVATE -march=native)
   target_compile_options(_core PRIVATE -march=native)
 endif()
-target_compile_definitions(_core PRIVATE SPHSAND_GIT_REVISION="${SPHSAND_GIT_REVISION}"
-                                         SPHSAND_VERSION="${SKBUILD_PROJECT_VERSION}")
+target_compile_definitions(_core PRIVATE SPHSAND_VERSION="${SKBUILD_PROJECT_VERSION}")
 install(TARGETS _core DESTINATION sphsand)

@@ -7,7 +7,7 @@ PYBIND11_MODULE(_core, m) {
   sphsand::bind::register_simulation(m);
   sphsand::bind::register_models(m);
   sphsand::bind::register_tools(m);
-  m.attr("git_revision") = SPHSAND_GIT_REVISION;  // informative: the record carries it
+  m.attr("git_revision") = sphsand::bind::git_revision();  // informative: the record carries it
   // what keys checkpoints and workflow jobs: a hash of the engine's sources and build options
   m.attr("engine_identity") = SPHSAND_ENGINE_IDENTITY;
   m.attr("build_options") = SPHSAND_BUILD_OPTIONS;

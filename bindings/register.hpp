@@ -7,4 +7,6 @@ namespace sphsand::bind {
 void register_simulation(pybind11::module_& m);
 void register_models(pybind11::module_& m);
 void register_tools(pybind11::module_& m);
+/// the git revision of the build (bindings/revision.cpp)
+const char* git_revision();
 }  // namespace sphsand::bind
