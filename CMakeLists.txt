@@ -56,8 +56,6 @@ target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
 # results are the same to the last bit
 target_compile_options(sphsand_core PRIVATE -fno-math-errno)
 
-# the engine's git revision, baked in at build time (the run record carries it)
-
 pybind11_add_module(_core MODULE
   bindings/module.cpp
   bindings/convert.cpp
