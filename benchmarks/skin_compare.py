@@ -14,7 +14,6 @@ results/bench/skin_compare.json.
 from __future__ import annotations
 
 import argparse
-import math
 import statistics
 import sys
 import time
@@ -26,6 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_engine import write_results  # noqa: E402
 
 from sphsand import Simulation, _core  # noqa: E402
+from sphsand.record import characteristic_time  # noqa: E402
 
 
 def column(a: float, dx: float, cfl: float, skin: float) -> dict:
@@ -45,8 +45,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     _core.set_num_threads(1)
     sims = [Simulation(column(args.aspect_ratio, args.spacing, args.cfl, s)) for s in args.skins]
-    hi = args.aspect_ratio * sims[0].scene.config["column"]["base_length"]
-    tc = math.sqrt(hi / 9.81)
+    tc = characteristic_time(sims[0].scene)
     cpu = [[] for _ in sims]
     builds = [0 for _ in sims]
     while sims[0].time < args.until * tc:

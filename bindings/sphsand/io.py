@@ -20,13 +20,25 @@ def _umask_mode() -> int:
     return 0o666 & ~mask
 
 
+_TEMPORARY_SUFFIX = ".tmp"
+
+
+def remove_with_temporaries(path: str | Path) -> None:
+    """Removes `path` and any temporary file of atomic_target's beside it (a write cut by SIGKILL
+    leaves its temporary file behind)."""
+    path = Path(path)
+    path.unlink(missing_ok=True)
+    for stray in path.parent.glob(f".{path.name}.*{_TEMPORARY_SUFFIX}"):
+        stray.unlink(missing_ok=True)
+
+
 @contextlib.contextmanager
 def atomic_target(path: str | Path):
     """Yields (file descriptor, temporary path) beside `path`; on success the temporary file gets
     the umask's permissions and is renamed onto `path`, on any error it is removed."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=_TEMPORARY_SUFFIX, dir=path.parent)
     try:
         yield fd, tmp
         os.chmod(tmp, _umask_mode())

@@ -260,12 +260,6 @@ def run_and_record(scene, out=None, progress=None, threads: int | None = None, c
     if out is not None:
         io.write_netcdf(ds, out)
     if checkpoint is not None:
-        from pathlib import Path
-
-        path = Path(checkpoint)
-        path.unlink(missing_ok=True)
-        # a checkpoint write cut by SIGKILL leaves its temporary file (io.atomic_target's name)
-        for stray in path.parent.glob(f".{path.name}.*.tmp"):
-            stray.unlink(missing_ok=True)
+        io.remove_with_temporaries(checkpoint)  # with a temporary file a SIGKILL cut short
     return outcome, ds
 
