@@ -48,6 +48,7 @@ Numerics numerics(const py::dict& d) {
   n.viscosity_alpha = num(d, "viscosity_alpha");
   n.viscosity_beta = num(d, "viscosity_beta");
   n.viscosity_wave_speed_floor = num(d, "viscosity_wave_speed_floor");
+  n.viscosity_shear_switch = need(d, "viscosity_shear_switch").cast<bool>();
   n.artificial_stress = need(d, "artificial_stress").cast<bool>();
   n.artificial_stress_epsilon = num(d, "artificial_stress_epsilon");
   n.artificial_stress_exponent = num(d, "artificial_stress_exponent");

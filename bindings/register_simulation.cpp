@@ -61,6 +61,7 @@ void for_each_field(F&& f) {
   f("mass", &Particles<D>::mass);
   f("state", &Particles<D>::state);
   f("wave_speed", &Particles<D>::wave_speed);
+  f("viscosity_switch", &Particles<D>::viscosity_switch);
   f("id", &Particles<D>::id);
 }
 

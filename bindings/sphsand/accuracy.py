@@ -85,6 +85,7 @@ def for_scene(scene) -> dict | None:
         return None
     defaults = fill_defaults({})["numerics"]
     physics = ("kernel", "h_over_dx", "cfl", "viscosity_alpha", "viscosity_beta", "viscosity_wave_speed_floor",
+               "viscosity_shear_switch",
                "artificial_stress",
                "gradient_correction", "correction_floor", "damping")
     if any(config["numerics"].get(k) != defaults[k] for k in physics):

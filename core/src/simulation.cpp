@@ -238,6 +238,7 @@ void Simulation<D>::step() {
   clock.lap(&PhaseTimes::integration);
   fill_walls(true);
   compute_velocity_gradient(grad_v_);
+  if (spec_.numerics.viscosity_shear_switch) update_viscosity_switch(grad_v_);
   clock.lap(&PhaseTimes::velocity_gradient);
   const auto power = step_power();  // with sigma^n, before the stress update
   clock.lap(&PhaseTimes::integration);

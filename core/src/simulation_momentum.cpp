@@ -1,6 +1,7 @@
 // Simulation<D>::compute_forces: the SPH momentum equation of Bui et al. (2008), Eq. 37:
 // dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 + Pi_ij I + f_ij^n (R_i + R_j)) . grad_i W_ij + g, with Monaghan's artificial viscosity Pi_ij
-// (Monaghan 1992; its wave speed the models' c_i, or max(c_i, floor) as a diagnostic) and the
+// (Monaghan 1992; its wave speed the models' c_i, or max(c_i, floor) as a diagnostic; optionally
+// scaled by the switch of Balsara (1995), J. Comput. Phys. 121, against viscosity in shear) and the
 // artificial stress R (simulation_artificial_stress.cpp); a wall dummy's pair adds the Coulomb
 // friction its wall carries (simulation_walls.cpp). The powers of each term
 // are booked per particle for the energy ledger. Gather style: each i writes only its own rows.
@@ -13,6 +14,24 @@
 #include "sphsand/tensor.hpp"
 
 namespace sphsand {
+
+template <int D>
+void Simulation<D>::update_viscosity_switch(const RowBlock<D * D>& L) {
+  // f_i = |div v| / (|div v| + |curl v| + 1e-4 c_i / h): near 1 in compression or expansion,
+  // near 0 in shear and rotation; the small term keeps it finite where the material is at rest
+  const Real h = h_;
+  for_each_particle(0, p_.n_soil, [&](std::ptrdiff_t i) {
+    const MatD<D> Li = Eigen::Map<const MatD<D>>(L.data() + D * D * i).transpose();
+    const Real divergence = std::abs(Li.trace());
+    Real curl = 0;
+    if constexpr (D == 2) {
+      curl = std::abs(Li(1, 0) - Li(0, 1));
+    } else {
+      curl = Vec3(Li(2, 1) - Li(1, 2), Li(0, 2) - Li(2, 0), Li(1, 0) - Li(0, 1)).norm();
+    }
+    p_.viscosity_switch[i] = divergence / (divergence + curl + 1e-4 * p_.wave_speed[i] / h);
+  });
+}
 
 template <int D>
 void Simulation<D>::compute_forces() {
@@ -52,6 +71,7 @@ void Simulation<D>::force_loop(const Real* wave_speed) {
   const Real h = h_, eta2 = 0.01 * h_ * h_;
   const Real inv_wdx = 1.0 / w_dx_;
   const std::size_t n_walls = spec_.walls.size();
+  const bool switched = nm.viscosity_shear_switch;
   const Real kick = 0.5 * (dt_previous_ + dt_);
   auto scaled = [this](std::ptrdiff_t i) {
     return Eigen::Map<const MatD<D>>(stress_over_rho2_.data() + D * D * i);
@@ -94,7 +114,10 @@ void Simulation<D>::force_loop(const Real* wave_speed) {
         const Real mu = h * vr / (dx.squaredNorm() + eta2);
         const Real c_bar = 0.5 * (wave_speed[i] + wave_speed[j]);
         const Real rho_bar = 0.5 * (rho_i + rho_j);
-        const Real pi = (-nm.viscosity_alpha * c_bar * mu + nm.viscosity_beta * mu * mu) / rho_bar;
+        Real pi = (-nm.viscosity_alpha * c_bar * mu + nm.viscosity_beta * mu * mu) / rho_bar;
+        // a wall dummy's pair takes the material particle's factor
+        if (switched) pi *= j < p_.n_soil ? 0.5 * (p_.viscosity_switch[i] + p_.viscosity_switch[j])
+                                          : p_.viscosity_switch[i];
         a_pair_visc = -p_.mass[j] * pi * grad;
       }
       if (j < p_.n_soil) {

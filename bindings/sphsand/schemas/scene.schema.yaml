@@ -223,6 +223,7 @@ $defs:
       viscosity_alpha: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.1, description: "Monaghan artificial viscosity, linear term (-)"}
       viscosity_beta: {unit: "-", type: number, minimum: 0, maximum: 10, default: 0.0, description: "Monaghan artificial viscosity, quadratic term (-)"}
       viscosity_wave_speed_floor: {unit: "m/s", type: number, minimum: 0, maximum: 10000, default: 0.0, description: "floor of the wave speed in the artificial viscosity, c_i -> max(c_i, floor) (m/s; 0 = none): a diagnostic that holds the viscosity of the free-surface particles while a model's stiffness floor changes; the time step keeps the model's own wave speed"}
+      viscosity_shear_switch: {type: boolean, default: false, description: "Balsara's (1995) switch: the artificial viscosity of a pair scaled by the mean of its two particles' f = |div v| / (|div v| + |curl v| + 1e-4 c/h), from the last step's velocity gradient, so that it acts in compression and fades in shear"}
       artificial_stress: {type: boolean, default: false, description: "the artificial stress of Gray, Monaghan & Swift (2001) against the tensile instability"}
       artificial_stress_epsilon: {unit: "-", type: number, minimum: 0, maximum: 1, default: 0.3, description: "its factor epsilon (-)"}
       artificial_stress_exponent: {unit: "-", type: number, minimum: 1, maximum: 10, default: 4.0, description: "its exponent n on W(r) / W(dx) (-)"}

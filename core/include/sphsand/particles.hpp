@@ -27,6 +27,9 @@ struct Particles {
   RowBlock<6> stress;         ///< Pa, Cauchy, tension positive, Voigt order of types.hpp
   RowBlock<kMaxState> state;  ///< constitutive state, meaning given by the model's state_names()
   Column wave_speed;          ///< m/s, current P-wave speed from the model (walls: copied)
+  /// Balsara's factor f_i = |div v| / (|div v| + |curl v| + 1e-4 c / h) of the last velocity
+  /// gradient (1 before the first one, and always when numerics.viscosity_shear_switch is off)
+  Column viscosity_switch;
   IndexColumn id;             ///< original index of the particle
   IndexColumn wall;           ///< -1 for soil, otherwise the index of the wall the dummy belongs to
 
@@ -41,6 +44,7 @@ struct Particles {
     stress.setZero(total, 6);
     state.setZero(total, kMaxState);
     wave_speed.setZero(total);
+    viscosity_switch.setOnes(total);
     id.resize(total);
     wall.resize(total);
     for (std::ptrdiff_t i = 0; i < total; ++i) {
@@ -64,6 +68,7 @@ struct Particles {
     permute_rows(stress, begin, order);
     permute_rows(state, begin, order);
     permute_rows(wave_speed, begin, order);
+    permute_rows(viscosity_switch, begin, order);
     permute_rows(id, begin, order);
     permute_rows(wall, begin, order);
   }

@@ -28,6 +28,9 @@ struct Numerics {
   /// separating what a model's stiffness floor does through the viscosity from what it does
   /// through the material; the time step keeps the model's own c_i.
   Real viscosity_wave_speed_floor = 0.0;
+  /// Balsara's (1995) switch on the viscosity (Particles::viscosity_switch): Pi_ij scaled by
+  /// (f_i + f_j) / 2, so that it acts in compression and fades in shear.
+  bool viscosity_shear_switch = false;
   bool artificial_stress = false; ///< Gray, Monaghan & Swift (2001)
   Real artificial_stress_epsilon = 0.3;
   Real artificial_stress_exponent = 4.0;

@@ -131,6 +131,8 @@ class Simulation {
   template <bool Corrected>
   void velocity_gradient_loop(RowBlock<D * D>& L);  ///< with the Bonet-Lok correction or not
   void update_density_and_stress(const RowBlock<D * D>& L);
+  /// Balsara's factor of every material particle from L (simulation_momentum.cpp).
+  void update_viscosity_switch(const RowBlock<D * D>& L);
   /// The step's powers for the ledger: the stress power, then those the force loop booked.
   std::array<double, 6> step_power() const;
   void book_energy(const std::array<double, 6>& power, Real kick);
