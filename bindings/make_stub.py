@@ -76,6 +76,11 @@ def render() -> str:
 
 
 if __name__ == "__main__":
+    # run as a script, this file's directory (bindings/) comes first on the path, and its
+    # sphsand/ sources, without the compiled module of a non-editable install, would shadow
+    # the installed package
+    here = str(Path(__file__).resolve().parent)
+    sys.path[:] = [p for p in sys.path if str(Path(p or ".").resolve()) != here]
     text = render()
     if "--check" in sys.argv:
         stale = not STUB.is_file() or STUB.read_text() != text
