@@ -1,8 +1,8 @@
 """numerics.viscosity_shear_switch, Balsara's (1995) factor on the artificial viscosity:
 f = |div v| / (|div v| + |curl v| + 1e-4 c/h) of each particle from the last step's velocity
 gradient. In simple shear (div v = 0) the viscosity must all but vanish, in uniform compression
-(curl v = 0) it must stay; off, it changes no bit; on, the results do not depend on the thread
-count or on a restart from a checkpoint."""
+(curl v = 0) it must stay; off, the factor stays 1 (the pair loop then skips it); on, the
+results do not depend on the thread count or on a restart from a checkpoint."""
 
 import numpy as np
 

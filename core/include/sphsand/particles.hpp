@@ -27,8 +27,8 @@ struct Particles {
   RowBlock<6> stress;         ///< Pa, Cauchy, tension positive, Voigt order of types.hpp
   RowBlock<kMaxState> state;  ///< constitutive state, meaning given by the model's state_names()
   Column wave_speed;          ///< m/s, current P-wave speed from the model (walls: copied)
-  /// Balsara's factor f_i = |div v| / (|div v| + |curl v| + 1e-4 c / h) of the last velocity
-  /// gradient (1 before the first one, and always when numerics.viscosity_shear_switch is off)
+  /// Balsara's factor on the viscosity (Simulation::update_viscosity_switch); 1 before the first
+  /// velocity gradient, and always when numerics.viscosity_shear_switch is off
   Column viscosity_switch;
   IndexColumn id;             ///< original index of the particle
   IndexColumn wall;           ///< -1 for soil, otherwise the index of the wall the dummy belongs to
