@@ -50,7 +50,8 @@ else
 endif
 
 # whole columns to rest, this build against REF (default v0.1.0) side by side, one thread each,
-# interleaved rounds (benchmarks/whole_compare.py; WHOLE_ARGS e.g. --aspect-ratio 7 --spacing 0.005)
+# interleaved rounds (benchmarks/whole_compare.py; WHOLE_ARGS e.g. --aspect-ratio 7 --spacing 0.005,
+# --side-by-side to run a round's two columns at once on two cores)
 WHOLE_ARGS ?=
 bench-whole: install
 	$(PY) benchmarks/whole_compare.py --ref $(or $(REF),v0.1.0) $(WHOLE_ARGS)

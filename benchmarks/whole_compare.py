@@ -9,7 +9,9 @@ column to rest, each run in its own process on one thread, interleaved round by 
 reference, this, ...) so that a drift of the machine's speed falls on both. Printed per run:
 the steps to rest, the wall and CPU seconds, the throughput; per round the ratio of the CPU
 times (reference over this: above 1 means this build takes less core time); then the ratio's
-median and range. Writes results/bench/whole_compare.json.
+median and range. Writes results/bench/whole_compare.json. `--side-by-side` starts a round's two
+runs at once, each in its own process on its own core (a 2-core machine then takes one run's time a
+round, and both runs meet the same load at the same time); the ratio is still of CPU times.
 
 The scene: the column template at a given aspect ratio, spacing and e0 (SIMSAND, Toyoura sand).
 `--base coulomb` (the default) runs both revisions on the Coulomb 0.28 floor, the only base
@@ -20,7 +22,7 @@ another factor than the default, as `studies/paper.yaml` at 0.4); the reference 
 Results differ between revisions where the physics changed; the steps are printed.
 
     python benchmarks/whole_compare.py --ref v0.1.0 [--aspect-ratio 1.5] [--spacing 0.002]
-        [--e0 0.95] [--base coulomb|default] [--cfl 0.4] [--rounds 3]
+        [--e0 0.95] [--base coulomb|default] [--cfl 0.4] [--rounds 3] [--side-by-side]
 """
 
 from __future__ import annotations
@@ -67,16 +69,29 @@ print(json.dumps({"location": sphsand.__file__, "stop": out.stop_reason, "steps"
 """
 
 
-def one_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str = "default") -> dict:
-    """One whole column in its own process, importing sphsand from `site` only (as bench_compare)."""
+def start_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str, tmp: str) -> subprocess.Popen:
+    """One whole column started in its own process, importing sphsand from `site` only (as
+    bench_compare)."""
     env = {**site_env(site), "OMP_NUM_THREADS": "1"}
-    with tempfile.TemporaryDirectory() as tmp:
-        res = subprocess.run([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
-                             check=True, env=env, cwd=tmp, capture_output=True, text=True)
-    row = json.loads(res.stdout.strip().splitlines()[-1])
+    return subprocess.Popen([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
+                            env=env, cwd=tmp, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def finish_run(proc: subprocess.Popen, site: Path) -> dict:
+    """The started run's JSON line, once it has ended."""
+    out, err = proc.communicate()
+    if proc.returncode != 0:
+        raise SystemExit(f"the run with sphsand from {site} failed (exit {proc.returncode}):\n{err}")
+    row = json.loads(out.strip().splitlines()[-1])
     if not row["location"].startswith(str(site)):
         raise SystemExit(f"the run did not import sphsand from {site}: {row['location']}")
     return row
+
+
+def one_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str = "default") -> dict:
+    """One whole column in its own process, waited for."""
+    with tempfile.TemporaryDirectory() as tmp:
+        return finish_run(start_run(site, a, dx, e0, base, cfl, tmp), site)
 
 
 def main(argv=None) -> int:
@@ -89,6 +104,8 @@ def main(argv=None) -> int:
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--cfl", type=float, default=None,
                     help="time-step factor of this build's runs (e.g. the paper study's 0.4); the reference runs its default")
+    ap.add_argument("--side-by-side", action="store_true",
+                    help="start a round's two runs at once, one core each (needs two idle cores)")
     args = ap.parse_args(argv)
     if args.rounds < 1:
         raise SystemExit(f"--rounds is {args.rounds}; allowed: 1 or more")
@@ -96,15 +113,35 @@ def main(argv=None) -> int:
     this_site = build_this()
     cur, ref = [], []
     this_cfl = "default" if args.cfl is None else str(args.cfl)
+    sides = (("this", this_site, cur, this_cfl), (args.ref, ref_site, ref, "default"))
+    scene = (args.aspect_ratio, args.spacing, args.e0, args.base)
+
+    def show(k: int, side: str, r: dict) -> None:
+        print(f"  round {k + 1}, {side}: {r['stop']} after {r['steps']:,} steps, {r['particles']:,} particles, "
+              f"{r['wall']:.0f} s wall, {r['cpu']:.0f} s CPU, {r['rate'] / 1e6:.3f} Mps/s", flush=True)
+
     for k in range(args.rounds):
-        for side, site, rows, cfl in (("this", this_site, cur, this_cfl), (args.ref, ref_site, ref, "default")):
-            rows.append(one_run(site, args.aspect_ratio, args.spacing, args.e0, args.base, cfl))
-            r = rows[-1]
-            print(f"  round {k + 1}, {side}: {r['stop']} after {r['steps']:,} steps, {r['particles']:,} particles, "
-                  f"{r['wall']:.0f} s wall, {r['cpu']:.0f} s CPU, {r['rate'] / 1e6:.3f} Mps/s", flush=True)
+        if args.side_by_side:
+            with tempfile.TemporaryDirectory() as tmp_this, tempfile.TemporaryDirectory() as tmp_ref:
+                procs = [start_run(site, *scene, cfl, tmp)
+                         for (_, site, _, cfl), tmp in zip(sides, (tmp_this, tmp_ref))]
+                try:
+                    for (side, site, rows, _), proc in zip(sides, procs):
+                        rows.append(finish_run(proc, site))
+                        show(k, side, rows[-1])
+                finally:  # one run failed: the other is not left running
+                    for proc in procs:
+                        if proc.poll() is None:
+                            proc.kill()
+                            proc.wait()
+        else:
+            for side, site, rows, cfl in sides:
+                rows.append(one_run(site, *scene, cfl))
+                show(k, side, rows[-1])
     ratios = [r["cpu"] / c["cpu"] for c, r in zip(cur, ref)]
     report = {"ref": args.ref, "aspect_ratio": args.aspect_ratio, "spacing": args.spacing, "e0": args.e0,
-              "base": args.base, "cfl_this": this_cfl, "rounds": args.rounds, "this": cur, "reference": ref,
+              "base": args.base, "cfl_this": this_cfl, "rounds": args.rounds, "side_by_side": args.side_by_side,
+              "this": cur, "reference": ref,
               "cpu_ratio_median": statistics.median(ratios), "cpu_ratio_min": min(ratios),
               "cpu_ratio_max": max(ratios), "cpu_ratios": ratios}
     print(f"a = {args.aspect_ratio:g}, {1000 * args.spacing:g} mm, e0 = {args.e0:g}, base {args.base}, cfl of this "
