@@ -6,7 +6,8 @@ still a given thickness thick, and where its front is (docs/validation.md, *Conv
 Runs each column (the template at e0 = 0.95, one thread) and prints, per spacing, the front d
 (the record's gap-based definition, docs/outputs.md) and, for each thickness, the first x
 beyond the column's base length at which the free surface (the highest particle + dx/2 in each
-column of width dx) lies below it. `--records` reads existing run records instead.
+column of width dx) lies below it. `--records` reads existing run records instead (a single
+run's, or a study's from results/<study>/runs/).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 
 from sphsand import io, record, resolve, runner
 from sphsand.plotting import free_surface
+from sphsand.study import point_record
 
 
 def toe(ds, thicknesses=(0.02, 0.01, 0.005)) -> dict:
@@ -40,7 +42,7 @@ def main(argv=None) -> int:
     ap.add_argument("--records", nargs="*", default=None, help="run records to read instead of running")
     args = ap.parse_args(argv)
     if args.records:
-        runs = [io.open_record(p) for p in args.records]
+        runs = [point_record(io.open_record(p)) for p in args.records]  # a study's records too
     else:
         runs = [record.build(runner.run(resolve({
             "scene": "column", "spacing": dx, "column": {"aspect_ratio": args.aspect_ratio},

@@ -186,6 +186,27 @@ def test_study_variants_combine_into_a_convergence_table(tmp_path):
     assert json.loads(ds.attrs["missing_points"]) == []
 
 
+def test_a_grid_points_record_reads_as_a_single_runs(tmp_path):
+    """A study's record carries one-element grid dimensions; `point_record` drops them, so the
+    tools that read single runs' records (here `analysis.deposit_toe --records`) read it too."""
+    from sphsand import io
+    from sphsand.study import load_study, point_record, run_point
+
+    study = load_study({**TINY, "scene": {**TINY["scene"], "run": {"t_end": 0.02, "geostatic": {"max_time": 0.2}}}})
+    path = tmp_path / "a0.5_e0.75.nc"
+    run_point(study, 0.5, 0.75, path)
+    ds = io.open_record(path)
+    assert ds.runout_final.dims == ("aspect_ratio", "e0")
+    single = point_record(ds)
+    assert single.runout_final.dims == () and single.position.dims[0] == "snapshot"
+    assert float(single.runout_final) == float(ds.runout_final.squeeze())
+    assert point_record(single).identical(single)
+    r = subprocess.run([sys.executable, "-m", "analysis.deposit_toe", "--records", str(path)], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert f"runout {float(single.runout_final):.4g}" in r.stdout
+
+
 def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
     """`python -m sphsand status STUDY.yaml` reads the workflow's layout: a record in runs/ is
     done (with its wall time), a checkpoint in checkpoints/ is in progress (with the simulated

@@ -271,6 +271,13 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
                                  threads=threads or study["threads"], checkpoint=checkpoint, decorate=on_the_grid)[1]
 
 
+def point_record(ds: xr.Dataset) -> xr.Dataset:
+    """A grid point's record (as `run_point` writes it, with one-element aspect_ratio, e0 and
+    variant dimensions) as a single run's record, those dimensions dropped; a single run's
+    record is returned as it is."""
+    return ds.squeeze([d for d in ("variant", "aspect_ratio", "e0") if d in ds.dims], drop=True)
+
+
 def point_paths(results: str | Path, label: str) -> dict[str, str]:
     """The workflow's files of one grid point under `results` (Snakefile rules and `status` both
     use this): its record, checkpoint, Snakemake benchmark and log. With label "{point}" the
