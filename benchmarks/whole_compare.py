@@ -73,15 +73,22 @@ def start_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str, t
     """One whole column started in its own process, importing sphsand from `site` only (as
     bench_compare)."""
     env = {**site_env(site), "OMP_NUM_THREADS": "1"}
-    return subprocess.Popen([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
-                            env=env, cwd=tmp, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # the output goes to files, not pipes: a side-by-side run waited for second cannot stall on
+    # a full pipe while the first is waited for
+    with open(Path(tmp) / "stdout", "w") as out, open(Path(tmp) / "stderr", "w") as err:
+        proc = subprocess.Popen([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
+                                env=env, cwd=tmp, stdout=out, stderr=err)
+    proc.tmp = tmp
+    return proc
 
 
 def finish_run(proc: subprocess.Popen, site: Path) -> dict:
     """The started run's JSON line, once it has ended."""
-    out, err = proc.communicate()
+    proc.wait()
     if proc.returncode != 0:
+        err = (Path(proc.tmp) / "stderr").read_text()
         raise SystemExit(f"the run with sphsand from {site} failed (exit {proc.returncode}):\n{err}")
+    out = (Path(proc.tmp) / "stdout").read_text()
     row = json.loads(out.strip().splitlines()[-1])
     if not row["location"].startswith(str(site)):
         raise SystemExit(f"the run did not import sphsand from {site}: {row['location']}")
