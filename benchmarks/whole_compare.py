@@ -76,19 +76,17 @@ def start_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str, t
     # the output goes to files, not pipes: a side-by-side run waited for second cannot stall on
     # a full pipe while the first is waited for
     with open(Path(tmp) / "stdout", "w") as out, open(Path(tmp) / "stderr", "w") as err:
-        proc = subprocess.Popen([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
+        return subprocess.Popen([sys.executable, "-S", "-c", CHILD, str(a), str(dx), str(e0), base, cfl],
                                 env=env, cwd=tmp, stdout=out, stderr=err)
-    proc.tmp = tmp
-    return proc
 
 
-def finish_run(proc: subprocess.Popen, site: Path) -> dict:
-    """The started run's JSON line, once it has ended."""
+def finish_run(proc: subprocess.Popen, site: Path, tmp: str) -> dict:
+    """The JSON line of the run started in `tmp`, once it has ended."""
     proc.wait()
     if proc.returncode != 0:
-        err = (Path(proc.tmp) / "stderr").read_text()
+        err = (Path(tmp) / "stderr").read_text()
         raise SystemExit(f"the run with sphsand from {site} failed (exit {proc.returncode}):\n{err}")
-    out = (Path(proc.tmp) / "stdout").read_text()
+    out = (Path(tmp) / "stdout").read_text()
     row = json.loads(out.strip().splitlines()[-1])
     if not row["location"].startswith(str(site)):
         raise SystemExit(f"the run did not import sphsand from {site}: {row['location']}")
@@ -98,7 +96,7 @@ def finish_run(proc: subprocess.Popen, site: Path) -> dict:
 def one_run(site: Path, a: float, dx: float, e0: float, base: str, cfl: str = "default") -> dict:
     """One whole column in its own process, waited for."""
     with tempfile.TemporaryDirectory() as tmp:
-        return finish_run(start_run(site, a, dx, e0, base, cfl, tmp), site)
+        return finish_run(start_run(site, a, dx, e0, base, cfl, tmp), site, tmp)
 
 
 def main(argv=None) -> int:
@@ -130,11 +128,11 @@ def main(argv=None) -> int:
     for k in range(args.rounds):
         if args.side_by_side:
             with tempfile.TemporaryDirectory() as tmp_this, tempfile.TemporaryDirectory() as tmp_ref:
-                procs = [start_run(site, *scene, cfl, tmp)
-                         for (_, site, _, cfl), tmp in zip(sides, (tmp_this, tmp_ref))]
+                tmps = (tmp_this, tmp_ref)
+                procs = [start_run(site, *scene, cfl, tmp) for (_, site, _, cfl), tmp in zip(sides, tmps)]
                 try:
-                    for (side, site, rows, _), proc in zip(sides, procs):
-                        rows.append(finish_run(proc, site))
+                    for (side, site, rows, _), proc, tmp in zip(sides, procs, tmps):
+                        rows.append(finish_run(proc, site, tmp))
                         show(k, side, rows[-1])
                 finally:  # one run failed: the other is not left running
                     for proc in procs:
