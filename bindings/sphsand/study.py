@@ -59,6 +59,8 @@ def grid_points(study: dict) -> dict:
 
 # the grid's own axes: a dotted key may not set them
 GRID_AXES = ("column.aspect_ratio", "channel.height", "material.parameters.initial_void_ratio")
+# the dimensions of a study's combined record; a grid point's own record carries each with one element
+GRID_DIMS = ("variant", "aspect_ratio", "e0")
 
 
 def set_dotted(scene: dict, path: str, value) -> None:
@@ -275,7 +277,7 @@ def point_record(ds: xr.Dataset) -> xr.Dataset:
     """A grid point's record (as `run_point` writes it, with one-element aspect_ratio, e0 and
     variant dimensions) as a single run's record, those dimensions dropped; a single run's
     record is returned as it is."""
-    return ds.squeeze([d for d in ("variant", "aspect_ratio", "e0") if d in ds.dims], drop=True)
+    return ds.squeeze([d for d in GRID_DIMS if d in ds.dims], drop=True)
 
 
 def point_paths(results: str | Path, label: str) -> dict[str, str]:
@@ -408,7 +410,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     for key in np.ndindex(*shape):
         if key not in expected:
             reason[key] = "not_in_study"  # a variant restricted to some aspect ratios
-    dims3, dims2 = ("variant", "aspect_ratio", "e0", "t"), ("variant", "aspect_ratio", "e0")
+    dims3, dims2 = (*GRID_DIMS, "t"), GRID_DIMS
     coords = {
         "variant": ("variant", np.array([v or "" for v in v_vals], dtype=str), {"long_name": "numerics variant"}),
         "aspect_ratio": ("aspect_ratio", np.array(a_vals), {"units": "1", "long_name": "initial aspect ratio hi/di"}),
