@@ -5,10 +5,11 @@ scene:
   scene: column
   spacing: 0.002
   material: {model: simsand, set: toyoura}
-  # twice the default time-step factor, measured at 2 mm: the runout moves by less than the spread
-  # of the storage order (a = 1.5: -5 % on the mean of two orders that differ by 9 %; a = 7: -1.7 %)
-  # and the steps halve. Coarser runs keep cfl 0.2 (docs/validation.md, The time step)
-  numerics: {cfl: 0.4}
+  # four times the default time-step factor, measured at 2 mm: the runout moves by less than the
+  # spread of the storage order (a = 1.5: -2.4 % on the mean of two orders that lie 14 % apart;
+  # a = 7: +1.9 %; heights within 0.7 %) and the steps quarter. Coarser runs keep cfl 0.2
+  # (docs/validation.md, The time step)
+  numerics: {cfl: 0.8}
 grid:
   aspect_ratio: [0.5, 1.0, 1.5, 3.0, 7.0, 9.0]
   e0: [0.75, 0.85, 0.95, 1.05]

@@ -251,7 +251,7 @@ def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
 
     study = load_study(ROOT / "studies/paper.yaml")
     measured = {0.5: 57, 1.0: 197, 1.5: 375, 3.0: 1169, 7.0: 4397, 9.0: 6333}
-    at_measured_step = copy.deepcopy(study)  # those runs had the default cfl 0.2; the study runs 0.4
+    at_measured_step = copy.deepcopy(study)  # those runs had the default cfl 0.2; the study runs 0.8
     at_measured_step["scene"]["numerics"] = {**study["scene"].get("numerics", {}), "cfl": 0.2}
     for a, seconds in measured.items():
         assert estimated_core_seconds(at_measured_step, a, 0.75) == pytest.approx(seconds, rel=0.15), a
