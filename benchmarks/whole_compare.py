@@ -17,12 +17,14 @@ The scene: the column template at a given aspect ratio, spacing and e0 (SIMSAND,
 `--base coulomb` (the default) runs both revisions on the Coulomb 0.28 floor, the only base
 0.1.0 has (`column.base: {condition: coulomb}` here); `--base default` runs each revision's
 default base (this one's fixed base against 0.1.0's Coulomb floor: the cost of the release as
-shipped). `--cfl` sets the time-step factor of this build's runs only (a study that runs at
-another factor than the default, as `studies/paper.yaml` at 0.4); the reference keeps its own.
+shipped). `--cfl` sets the time-step factor of this build's runs (a study that runs at another
+factor than the default, as `studies/paper.yaml` at 0.8), `--ref-cfl` the reference's (by
+default it keeps its own; the same factor on both times the engine alone, e.g. a change of this
+tree against its last commit).
 Results differ between revisions where the physics changed; the steps are printed.
 
     python benchmarks/whole_compare.py --ref v0.1.0 [--aspect-ratio 1.5] [--spacing 0.002]
-        [--e0 0.95] [--base coulomb|default] [--cfl 0.4] [--rounds 3] [--side-by-side]
+        [--e0 0.95] [--base coulomb|default] [--cfl 0.8] [--ref-cfl 0.8] [--rounds 3] [--side-by-side]
 """
 
 from __future__ import annotations
@@ -108,7 +110,9 @@ def main(argv=None) -> int:
     ap.add_argument("--base", choices=("coulomb", "default"), default="coulomb")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--cfl", type=float, default=None,
-                    help="time-step factor of this build's runs (e.g. the paper study's 0.4); the reference runs its default")
+                    help="time-step factor of this build's runs (e.g. the paper study's 0.8); default: the build's own")
+    ap.add_argument("--ref-cfl", type=float, default=None,
+                    help="time-step factor of the reference's runs; default: the reference's own")
     ap.add_argument("--side-by-side", action="store_true",
                     help="start a round's two runs at once, one core each (needs two idle cores)")
     args = ap.parse_args(argv)
@@ -118,7 +122,8 @@ def main(argv=None) -> int:
     this_site = build_this()
     cur, ref = [], []
     this_cfl = "default" if args.cfl is None else str(args.cfl)
-    sides = (("this", this_site, cur, this_cfl), (args.ref, ref_site, ref, "default"))
+    ref_cfl = "default" if args.ref_cfl is None else str(args.ref_cfl)
+    sides = (("this", this_site, cur, this_cfl), (args.ref, ref_site, ref, ref_cfl))
     scene = (args.aspect_ratio, args.spacing, args.e0, args.base)
 
     def show(k: int, side: str, r: dict) -> None:
@@ -145,12 +150,12 @@ def main(argv=None) -> int:
                 show(k, side, rows[-1])
     ratios = [r["cpu"] / c["cpu"] for c, r in zip(cur, ref)]
     report = {"ref": args.ref, "aspect_ratio": args.aspect_ratio, "spacing": args.spacing, "e0": args.e0,
-              "base": args.base, "cfl_this": this_cfl, "rounds": args.rounds, "side_by_side": args.side_by_side,
+              "base": args.base, "cfl_this": this_cfl, "cfl_reference": ref_cfl, "rounds": args.rounds, "side_by_side": args.side_by_side,
               "this": cur, "reference": ref,
               "cpu_ratio_median": statistics.median(ratios), "cpu_ratio_min": min(ratios),
               "cpu_ratio_max": max(ratios), "cpu_ratios": ratios}
     print(f"a = {args.aspect_ratio:g}, {1000 * args.spacing:g} mm, e0 = {args.e0:g}, base {args.base}, cfl of this "
-          f"{this_cfl}, one thread: "
+          f"{this_cfl}, of {args.ref} {ref_cfl}, one thread: "
           f"CPU time this {statistics.median(c['cpu'] for c in cur):.0f} s, {args.ref} "
           f"{statistics.median(r['cpu'] for r in ref):.0f} s (medians); {args.ref} over this "
           f"{report['cpu_ratio_median']:.2f} (rounds {min(ratios):.2f}-{max(ratios):.2f})", flush=True)
