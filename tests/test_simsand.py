@@ -219,7 +219,8 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
     """The engine's stress step updates SIMSAND points a block at a time, their Newton returns
     interleaved (core/src/simsand_block.cpp). Each point must come out exactly as update()
     gives it: elastic, plastic, apex (trial in tension), the Newton iterate heading into
-    tension, increments large enough to be sub-stepped, and near-zero pressure."""
+    tension, increments large enough to be sub-stepped (in the block's lanes, up to 64
+    sub-steps, and beyond that by the point update), and near-zero pressure."""
     n = 3000
     stress, de, state = np.zeros((n, 6)), np.zeros((n, 6)), np.zeros((n, 4))
     for i in range(n):
@@ -232,7 +233,7 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
             dev = sig - p * np.array([1, 1, 1, 0, 0, 0])
             sig = p * np.array([1, 1, 1, 0, 0, 0]) + dev * (0.999 * pt["hardening"] * p / pt["q"])
         stress[i] = -sig
-        de[i] = rng.uniform(-1e-4, 1e-4, size=6) * rng.choice([1e-3, 0.1, 1.0, 1.0, 5.0])
+        de[i] = rng.uniform(-1e-4, 1e-4, size=6) * rng.choice([1e-3, 0.1, 1.0, 1.0, 5.0, 30.0, 100.0])
         state[i, :2] = e, eps_d
     block_stress, block_state = toyoura.update_many(stress, de, state)  # 3000 rows, 24 blocks
     kinds = {"elastic": 0, "plastic": 0, "apex": 0}

@@ -4,9 +4,12 @@
 // (p', dlambda)). One evaluation of M_p and M_pt is a chain of dependent exp, log, sqrt and
 // division latencies (about 300 cycles) that keeps a core mostly idle; here the block's pending
 // solves are evaluated kLanes at a time, so the independent chains of several points overlap in
-// the pipeline. Each point goes through exactly the arithmetic of update_point, so the result
-// is the same to the last bit. A point that needs sub-steps, or whose Newton solve hands over
-// to the cutting plane, is done by update_point itself (rare).
+// the pipeline. A point whose increment exceeds max_substep_strain goes through its
+// n_sub = ceil(largest component / max_substep_strain) sub-steps in the lanes too, one solve
+// after the other (at long time steps a quarter of the points or more). Each point goes through
+// exactly the arithmetic of update_point, so the result is the same to the last bit. A point
+// whose Newton solve hands over to the cutting plane, or that needs more than
+// kMaxLaneSubsteps sub-steps, is done by update_point itself (rare).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,6 +22,7 @@ namespace sphsand {
 
 namespace {
 constexpr int kLanes = 4;
+constexpr int kMaxLaneSubsteps = 64;  // beyond: update_point (a pathological increment)
 }  // namespace
 
 void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strain_increment,
@@ -29,26 +33,56 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
                  state + kBalanceBlock);
     return;
   }
+  // a point's way through its sub-steps: the state at the start of the current one
+  // (compression positive), the sub-step's increment and the sub-steps after it
+  struct SubSteps {
+    Voigt6 sig, deps;
+    Real e, eps_d;
+    int remaining;
+  };
   std::array<NewtonReturn, kBalanceBlock> pending;
+  std::array<SubSteps, kBalanceBlock> progress;
   std::array<std::ptrdiff_t, kBalanceBlock> point_of;
-  std::array<bool, kBalanceBlock> by_point{};  // sub-steps or the fallback: update_point
+  std::array<bool, kBalanceBlock> by_point{};  // the fallback or too many sub-steps: update_point
   int n_pending = 0;
   auto finish = [&](std::ptrdiff_t k, const Voigt6& sig, Real e, Real eps_d) {
     stress[k] = -sig;  // back to the engine's convention, as update_point does
     state[k][0] = e;
     state[k][1] = eps_d;
   };
-  for (std::ptrdiff_t k = 0; k < n; ++k) {  // the trial states (one sub-step: update_point's n_sub = 1)
+  // begins the sub-steps of `ss` from its current one until one has a return to solve (true,
+  // its trial in r) or the last one is done (false: the point is finished); a sub-step whose
+  // trial is in tension goes to the apex at once, as in Simsand::substep
+  auto begin = [&](NewtonReturn& r, SubSteps& ss) {
+    for (;;) {
+      Voigt6 sig_out;
+      Real eps_d_out;
+      if (!begin_return(r, ss.sig, ss.deps, ss.e, ss.eps_d, sig_out, eps_d_out)) return true;
+      ss.sig = sig_out;
+      ss.e = r.void_ratio;
+      ss.eps_d = eps_d_out;
+      if (ss.remaining == 0) return false;
+      --ss.remaining;
+    }
+  };
+  for (std::ptrdiff_t k = 0; k < n; ++k) {  // the first sub-steps' trial states
     const Voigt6 deps = -strain_increment[k];
-    if (deps.cwiseAbs().maxCoeff() > p_.max_substep_strain) {
+    const Real largest = deps.cwiseAbs().maxCoeff();
+    // update_point's count of sub-steps (a NaN increment fails the test: update_point)
+    if (!(largest <= kMaxLaneSubsteps * p_.max_substep_strain)) {
       by_point[k] = true;
       continue;
     }
+    const int n_sub = std::max(1, static_cast<int>(std::ceil(largest / p_.max_substep_strain)));
     NewtonReturn& r = pending[n_pending];
-    Voigt6 sig_out;
-    Real eps_d_out;
-    if (begin_return(r, -stress[k], deps, state[k][0], state[k][1], sig_out, eps_d_out)) {
-      finish(k, sig_out, r.void_ratio, eps_d_out);  // the apex
+    SubSteps& ss = progress[n_pending];
+    ss.sig = -stress[k];
+    ss.deps = deps / n_sub;
+    ss.e = state[k][0];
+    ss.eps_d = state[k][1];
+    ss.remaining = n_sub - 1;
+    if (!begin(r, ss)) {
+      finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
       continue;
     }
     point_of[n_pending++] = k;
@@ -68,21 +102,35 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
       radial_stages<kLanes, true>(p.data(), e.data(), s3.data(), strengths.data());
       for (int l = 0; l < lanes; ++l) {
         NewtonReturn& r = pending[first + l];
+        SubSteps& ss = progress[first + l];
         const std::ptrdiff_t k = point_of[first + l];
         Voigt6 sig_out;
         Real eps_d_out;
-        switch (advance(r, strengths[l], true, sig_out, eps_d_out)) {
-          case ReturnStep::done:
-            finish(k, sig_out, r.void_ratio, eps_d_out);
-            break;
-          case ReturnStep::failed:
-            by_point[k] = true;
-            break;
-          case ReturnStep::pending:  // slot kept <= first + l: already read
-            if (kept != first + l) pending[kept] = r;
-            point_of[kept++] = k;
-            break;
+        ReturnStep step = advance(r, strengths[l], true, sig_out, eps_d_out);
+        if (step == ReturnStep::done) {  // the sub-step is done: the next one, or the point
+          ss.sig = sig_out;
+          ss.e = r.void_ratio;
+          ss.eps_d = eps_d_out;
+          if (ss.remaining == 0) {
+            finish(k, ss.sig, ss.e, ss.eps_d);
+            continue;
+          }
+          --ss.remaining;
+          if (!begin(r, ss)) {
+            finish(k, ss.sig, ss.e, ss.eps_d);
+            continue;
+          }
+          step = ReturnStep::pending;
         }
+        if (step == ReturnStep::failed) {  // update_point starts again from the point's inputs
+          by_point[k] = true;
+          continue;
+        }
+        if (kept != first + l) {  // slot kept <= first + l: already read
+          pending[kept] = r;
+          progress[kept] = ss;
+        }
+        point_of[kept++] = k;
       }
     }
     n_pending = kept;
