@@ -33,12 +33,13 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
                  state + kBalanceBlock);
     return;
   }
-  // a point's way through its sub-steps: the state at the start of the current one
-  // (compression positive), the sub-step's increment and the sub-steps after it
+  // a point's way through its sub-steps, by its row in the block: the sub-steps after the
+  // current one and, for a point of more than one, the current one's increment and the state
+  // at its start (compression positive)
   struct SubSteps {
-    Voigt6 sig, deps;
-    Real e, eps_d;
     int remaining;
+    Voigt6 deps, sig;
+    Real e, eps_d;
   };
   std::array<NewtonReturn, kBalanceBlock> pending;
   std::array<SubSteps, kBalanceBlock> progress;
@@ -50,20 +51,20 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
     state[k][0] = e;
     state[k][1] = eps_d;
   };
-  // begins the sub-steps of `ss` from its current one until one has a return to solve (true,
-  // its trial in r) or the last one is done (false: the point is finished); a sub-step whose
-  // trial is in tension goes to the apex at once, as in Simsand::substep
-  auto begin = [&](NewtonReturn& r, SubSteps& ss) {
-    for (;;) {
+  // from the state in `ss`, the next sub-steps until one has a return to solve (true, its trial
+  // in r) or the last one is done (false: the point is finished, its state in ss); a sub-step
+  // whose trial is in tension goes to the apex at once, as in Simsand::substep
+  auto next_substep = [&](NewtonReturn& r, SubSteps& ss) {
+    while (ss.remaining > 0) {
+      --ss.remaining;
       Voigt6 sig_out;
       Real eps_d_out;
       if (!begin_return(r, ss.sig, ss.deps, ss.e, ss.eps_d, sig_out, eps_d_out)) return true;
       ss.sig = sig_out;
       ss.e = r.void_ratio;
       ss.eps_d = eps_d_out;
-      if (ss.remaining == 0) return false;
-      --ss.remaining;
     }
+    return false;
   };
   for (std::ptrdiff_t k = 0; k < n; ++k) {  // the first sub-steps' trial states
     const Voigt6 deps = -strain_increment[k];
@@ -75,15 +76,25 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
     }
     const int n_sub = std::max(1, static_cast<int>(std::ceil(largest / p_.max_substep_strain)));
     NewtonReturn& r = pending[n_pending];
-    SubSteps& ss = progress[n_pending];
-    ss.sig = -stress[k];
-    ss.deps = deps / n_sub;
-    ss.e = state[k][0];
-    ss.eps_d = state[k][1];
-    ss.remaining = n_sub - 1;
-    if (!begin(r, ss)) {
-      finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
-      continue;
+    SubSteps& ss = progress[k];
+    if (n_sub == 1) {  // most points: the increment's own trial
+      ss.remaining = 0;
+      Voigt6 sig_out;
+      Real eps_d_out;
+      if (begin_return(r, -stress[k], deps, state[k][0], state[k][1], sig_out, eps_d_out)) {
+        finish(k, sig_out, r.void_ratio, eps_d_out);  // the apex
+        continue;
+      }
+    } else {
+      ss.remaining = n_sub;
+      ss.deps = deps / n_sub;
+      ss.sig = -stress[k];
+      ss.e = state[k][0];
+      ss.eps_d = state[k][1];
+      if (!next_substep(r, ss)) {
+        finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
+        continue;
+      }
     }
     point_of[n_pending++] = k;
   }
@@ -102,21 +113,20 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
       radial_stages<kLanes, true>(p.data(), e.data(), s3.data(), strengths.data());
       for (int l = 0; l < lanes; ++l) {
         NewtonReturn& r = pending[first + l];
-        SubSteps& ss = progress[first + l];
         const std::ptrdiff_t k = point_of[first + l];
         Voigt6 sig_out;
         Real eps_d_out;
         ReturnStep step = advance(r, strengths[l], true, sig_out, eps_d_out);
-        if (step == ReturnStep::done) {  // the sub-step is done: the next one, or the point
+        if (step == ReturnStep::done) {  // the sub-step is done: the point, or its next one
+          SubSteps& ss = progress[k];
+          if (ss.remaining == 0) {
+            finish(k, sig_out, r.void_ratio, eps_d_out);
+            continue;
+          }
           ss.sig = sig_out;
           ss.e = r.void_ratio;
           ss.eps_d = eps_d_out;
-          if (ss.remaining == 0) {
-            finish(k, ss.sig, ss.e, ss.eps_d);
-            continue;
-          }
-          --ss.remaining;
-          if (!begin(r, ss)) {
+          if (!next_substep(r, ss)) {
             finish(k, ss.sig, ss.e, ss.eps_d);
             continue;
           }
@@ -126,10 +136,7 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
           by_point[k] = true;
           continue;
         }
-        if (kept != first + l) {  // slot kept <= first + l: already read
-          pending[kept] = r;
-          progress[kept] = ss;
-        }
+        if (kept != first + l) pending[kept] = r;  // slot kept <= first + l: already read
         point_of[kept++] = k;
       }
     }
