@@ -6,9 +6,9 @@
 // solves are evaluated kLanes at a time, so the independent chains of several points overlap in
 // the pipeline. A point whose increment exceeds max_substep_strain goes through its
 // n_sub = ceil(largest component / max_substep_strain) sub-steps in the lanes too, one solve
-// after the other (in a collapse at cfl 0.8, a quarter of the point updates). Each point goes through
-// exactly the arithmetic of update_point, so the result is the same to the last bit. A point
-// whose Newton solve hands over to the cutting plane, or that needs more than
+// after the other (in a collapse at cfl 0.8, a quarter of the point updates). Each point goes
+// through exactly the arithmetic of update_point, so the result is the same to the last bit.
+// A point whose Newton solve hands over to the cutting plane, or that needs more than
 // kMaxLaneSubsteps sub-steps, is done by update_point itself (rare).
 #include <algorithm>
 #include <array>
