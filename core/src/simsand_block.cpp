@@ -34,8 +34,8 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
     return;
   }
   // a point's way through its sub-steps, by its row in the block: the sub-steps after the
-  // current one and, for a point of more than one, the current one's increment and the state
-  // at its start (compression positive)
+  // current one, the sub-step's increment and the state at the current one's start
+  // (compression positive)
   struct SubSteps {
     int remaining;
     Voigt6 deps, sig;
@@ -69,32 +69,22 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
   for (std::ptrdiff_t k = 0; k < n; ++k) {  // the first sub-steps' trial states
     const Voigt6 deps = -strain_increment[k];
     const Real largest = deps.cwiseAbs().maxCoeff();
-    // update_point's count of sub-steps (a NaN increment fails the test: update_point)
+    // more than kMaxLaneSubsteps sub-steps, or a NaN increment (it fails the test): update_point
     if (!(largest <= kMaxLaneSubsteps * p_.max_substep_strain)) {
       by_point[k] = true;
       continue;
     }
-    const int n_sub = std::max(1, static_cast<int>(std::ceil(largest / p_.max_substep_strain)));
+    const int n_sub = substep_count(largest);
     NewtonReturn& r = pending[n_pending];
     SubSteps& ss = progress[k];
-    if (n_sub == 1) {  // most points: the increment's own trial
-      ss.remaining = 0;
-      Voigt6 sig_out;
-      Real eps_d_out;
-      if (begin_return(r, -stress[k], deps, state[k][0], state[k][1], sig_out, eps_d_out)) {
-        finish(k, sig_out, r.void_ratio, eps_d_out);  // the apex
-        continue;
-      }
-    } else {
-      ss.remaining = n_sub;
-      ss.deps = deps / n_sub;
-      ss.sig = -stress[k];
-      ss.e = state[k][0];
-      ss.eps_d = state[k][1];
-      if (!next_substep(r, ss)) {
-        finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
-        continue;
-      }
+    ss.remaining = n_sub;
+    ss.deps = deps / n_sub;  // exact for n_sub = 1
+    ss.sig = -stress[k];
+    ss.e = state[k][0];
+    ss.eps_d = state[k][1];
+    if (!next_substep(r, ss)) {
+      finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
+      continue;
     }
     point_of[n_pending++] = k;
   }

@@ -50,7 +50,7 @@ Simsand::UpdatePath Simsand::update_point_traced(Voigt6& stress, const Voigt6& s
   const Voigt6 sig0 = -stress;            // sigma' = -sigma: compression positive from here on
   const Voigt6 deps = -strain_increment;  // compression positive strain increment
   const Real largest = deps.cwiseAbs().maxCoeff();
-  int n_sub = std::max(1, static_cast<int>(std::ceil(largest / p_.max_substep_strain)));
+  int n_sub = substep_count(largest);
   for (int level = 0; level < 4; ++level, n_sub *= 4) {
     Voigt6 sig = sig0;
     Real e = state[0], eps_d = state[1];

@@ -27,6 +27,7 @@
 // State: [void_ratio, deviatoric_plastic_strain].
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -189,6 +190,12 @@ class Simsand final : public ModelBase<Simsand> {
   ReturnStep advance(NewtonReturn& r, Radial& m, bool with_pt, Voigt6& sig_out, Real& eps_d_out) const;
   /// One sub-step; returns false when the return did not converge (the caller sub-steps).
   bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
+  /// The sub-steps of an increment whose largest component (in absolute value) is `largest`:
+  /// ceil(largest / max_substep_strain), at least one (update_point and update_block both
+  /// count with it, so that the block's sub-steps are the point update's)
+  int substep_count(Real largest) const {
+    return std::max(1, static_cast<int>(std::ceil(largest / p_.max_substep_strain)));
+  }
   /// The same sub-step by the cutting plane refined to backward Euler (the fallback).
   bool substep_cutting_plane(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
   bool backward_euler(Voigt6& sig, const Voigt6& trial, Real e, Real eps_d0, Real& eps_d, Real K,
