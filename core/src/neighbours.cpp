@@ -108,20 +108,29 @@ void CellGrid<D>::visit_neighbours(const RowBlock<D>& position, std::ptrdiff_t i
 template <int D>
 void CellGrid<D>::find_candidates(const RowBlock<D>& position, const std::vector<char>& active,
                                   std::ptrdiff_t n_soil, Real radius,
-                                  std::vector<std::int32_t>& offset,
-                                  std::vector<std::int32_t>& j) const {
+                                  std::vector<std::int32_t>& offset, std::vector<std::int32_t>& j,
+                                  std::vector<std::vector<std::int32_t>>& part_buffers) const {
   const std::ptrdiff_t n = position.rows();
   if (radius > cell_ * (1 + 1e-12)) throw std::logic_error("cell size smaller than the search radius");
   const Real radius2 = radius * radius;
   offset.assign(n + 1, 0);
-  for_each_particle(0, n, [&](std::ptrdiff_t i) {
-    if (!active[i]) return;
-    std::int32_t count = 0;
-    const bool wall_row = i >= n_soil;
-    visit_neighbours(position, i, radius2, [&](std::int32_t k, Real) {
-      if (!wall_row || k < n_soil) ++count;
-    });
-    offset[i + 1] = count;
+  // one pass over the cells: each part of the rows collects its rows' candidates (each row's
+  // sorted) in a buffer of its own, then the buffers are placed in row order
+  const int parts = max_threads();
+  part_buffers.resize(parts);
+  for_each_part(n, parts, [&](std::ptrdiff_t first, std::ptrdiff_t last, int k) {
+    std::vector<std::int32_t>& found = part_buffers[k];
+    found.clear();
+    for (std::ptrdiff_t i = first; i < last; ++i) {
+      if (!active[i]) continue;
+      const std::size_t start = found.size();
+      const bool wall_row = i >= n_soil;
+      visit_neighbours(position, i, radius2, [&](std::int32_t c, Real) {
+        if (!wall_row || c < n_soil) found.push_back(c);
+      });
+      std::sort(found.begin() + start, found.end());
+      offset[i + 1] = static_cast<std::int32_t>(found.size() - start);
+    }
   });
   // the offsets are 32-bit (the pair lists' footprint): a total beyond 2^31 - 1 is refused, not wrapped
   std::int64_t total = 0;
@@ -133,14 +142,8 @@ void CellGrid<D>::find_candidates(const RowBlock<D>& position, const std::vector
     offset[i + 1] = static_cast<std::int32_t>(total);
   }
   j.resize(offset[n]);
-  for_each_particle(0, n, [&](std::ptrdiff_t i) {
-    if (!active[i]) return;
-    std::int32_t p = offset[i];
-    const bool wall_row = i >= n_soil;
-    visit_neighbours(position, i, radius2, [&](std::int32_t k, Real) {
-      if (!wall_row || k < n_soil) j[p++] = k;
-    });
-    std::sort(j.begin() + offset[i], j.begin() + offset[i + 1]);
+  for_each_part(n, parts, [&](std::ptrdiff_t first, std::ptrdiff_t, int k) {
+    std::copy(part_buffers[k].begin(), part_buffers[k].end(), j.begin() + offset[first]);
   });
 }
 
@@ -158,7 +161,7 @@ bool VerletList<D>::stale(const RowBlock<D>& position, const std::vector<char>& 
 template <int D>
 void VerletList<D>::rebuild(const CellGrid<D>& grid, const RowBlock<D>& position,
                             const std::vector<char>& active, std::ptrdiff_t n_soil) {
-  grid.find_candidates(position, active, n_soil, cell_size(), offset_, j_);
+  grid.find_candidates(position, active, n_soil, cell_size(), offset_, j_, part_buffers_);
   reference_ = position;
   active_ = active;
   valid_ = true;

@@ -54,10 +54,12 @@ class CellGrid {
 
   /// Candidates of every active particle within `radius` (see the header comment for who sees
   /// whom), each particle's in ascending j; `n_soil` splits material and wall rows. The cell
-  /// size of the last build() must be at least `radius`.
+  /// size of the last build() must be at least `radius`. `part_buffers`: the search's scratch,
+  /// kept by the caller so that its memory is reused from build to build.
   void find_candidates(const RowBlock<D>& position, const std::vector<char>& active,
                        std::ptrdiff_t n_soil, Real radius, std::vector<std::int32_t>& offset,
-                       std::vector<std::int32_t>& j) const;
+                       std::vector<std::int32_t>& j,
+                       std::vector<std::vector<std::int32_t>>& part_buffers) const;
 
   std::ptrdiff_t cell_of(std::ptrdiff_t i) const { return cell_index_[i]; }
 
@@ -105,6 +107,7 @@ class VerletList {
   bool valid_ = false;
   long builds_ = 0;
   std::vector<std::int32_t> offset_, j_;
+  std::vector<std::vector<std::int32_t>> part_buffers_;  ///< the candidate search's scratch
   RowBlock<D> reference_;          ///< positions at the last build
   std::vector<char> active_;       ///< the active set at the last build
 };

@@ -32,6 +32,23 @@ inline void for_each_particle(std::ptrdiff_t begin, std::ptrdiff_t end, F&& f) {
   for (std::ptrdiff_t i = begin; i < end; ++i) f(i);
 }
 
+/// f(first, last, k) for the parts k = 0 .. parts - 1 of [0, n), contiguous and of equal length,
+/// the parts shared among the threads: the same parts whatever the number of threads. For
+/// loops whose parts collect output of unknown length in buffers of their own (indexed by k),
+/// which the caller then places in part order (the candidate search of the neighbour list).
+template <class F>
+inline void for_each_part(std::ptrdiff_t n, int parts, F&& f) {
+  auto bound = [&](int k) { return static_cast<std::ptrdiff_t>(static_cast<long long>(n) * k / parts); };
+#ifdef _OPENMP
+  if (n >= kSerialThreshold && parts > 1) {
+#pragma omp parallel for schedule(static, 1)
+    for (int k = 0; k < parts; ++k) f(bound(k), bound(k + 1), k);
+    return;
+  }
+#endif
+  for (int k = 0; k < parts; ++k) f(bound(k), bound(k + 1), k);
+}
+
 /// f(i) for i in [0, n), one contiguous range per thread whose boundaries split the work given
 /// by a prefix sum (work[i] = prefix[i + 1] - prefix[i], e.g. a row's neighbour candidates)
 /// equally. Each item writes only its own outputs: the results do not depend on the split.
