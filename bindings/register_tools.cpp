@@ -22,6 +22,20 @@ py::tuple kernel_eval(KernelKind kind, const Eigen::VectorXd& r, double h) {
   return py::make_tuple(w, dw, factor);
 }
 
+/// (W, dW/dr / r) as the pair filter evaluates them (value_and_gradient_factor), at r < 2h only
+template <int D>
+py::tuple kernel_pair_eval(KernelKind kind, const Eigen::VectorXd& r, double h) {
+  Eigen::VectorXd w(r.size()), factor(r.size());
+  with_kernel<D>(kind, h, [&](const auto& k) {
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+      if (!(r[i] >= 0.0 && r[i] < k.support()))
+        throw py::value_error("r = " + std::to_string(r[i]) + ": allowed 0 <= r < 2h (the pair filter evaluates no other)");
+      k.value_and_gradient_factor(r[i], w[i], factor[i]);
+    }
+  });
+  return py::make_tuple(w, factor);
+}
+
 /// The engine's neighbour path: a Verlet list of skin `skin` (m) built at x, then the pairs
 /// within `radius` filtered from it at x_now (x when empty).
 template <int D>
@@ -55,6 +69,14 @@ void register_tools(py::module_& m) {
       },
       "(W, dW/dr, dW/dr / r) of the named kernel at distances r", py::arg("name"), py::arg("dim"),
       py::arg("r"), py::arg("h"));
+  m.def("kernel_pair_data", [](const std::string& name, int dim, const Eigen::VectorXd& r, double h) {
+        const KernelKind kind = kernel_from_name(name);
+        if (dim == 2) return kernel_pair_eval<2>(kind, r, h);
+        if (dim == 3) return kernel_pair_eval<3>(kind, r, h);
+        throw py::value_error("dimension must be 2 or 3");
+      },
+      "(W, dW/dr / r) of the named kernel at distances r < 2h, as the pair filter evaluates them",
+      py::arg("name"), py::arg("dim"), py::arg("r"), py::arg("h"));
   m.def("neighbours_2d", &neighbours<2>, py::arg("positions"), py::arg("radius"),
         py::arg("skin") = 0.0, py::arg("positions_now") = RowBlock<2>(),
         "(offset, j, stale) of the pairs within radius (Verlet list of the given skin)");

@@ -58,6 +58,22 @@ def test_gradient_factor_is_derivative_over_r(name, dim):
     assert factor[-1] == 0 and factor[-2] == 0
 
 
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("name", KERNELS)
+def test_pair_filter_evaluates_the_kernel_to_the_last_bit(name, dim):
+    """The pair filter evaluates W and dW/dr / r in one branch-free call; inside the support it
+    must give value() and gradient_factor() exactly (both pieces of the cubic spline, q = 1 on
+    the boundary between them), and it refuses distances it never sees."""
+    h = 0.05
+    r = np.concatenate([np.linspace(1e-4, 0.0999, 401), [h, np.nextafter(h, 0), np.nextafter(h, 1), 0.0]])
+    w, _, factor = _core.kernel(name, dim, r, h)
+    w_pair, factor_pair = _core.kernel_pair_data(name, dim, r, h)
+    assert np.array_equal(w_pair, w)
+    assert np.array_equal(factor_pair, factor)  # r = 0 too, where the outer piece divides by zero
+    with pytest.raises(ValueError, match="allowed 0 <= r < 2h"):
+        _core.kernel_pair_data(name, dim, np.array([2 * h]), h)
+
+
 def lattice(dim, n, dx):
     axes = [np.arange(-n, n + 1) * dx] * dim
     grid = np.meshgrid(*axes, indexing="ij")

@@ -96,9 +96,19 @@ struct CubicSpline {
     const Real b = 2.0 - q;
     return -norm * 0.75 * b * b * inv_h / r;
   }
-  void value_and_gradient_factor(Real r, Real& w, Real& factor) const {  // r < 2h
-    w = value(r);
-    factor = gradient_factor(r);
+  /// value(r) and gradient_factor(r) for r < 2h by their arithmetic, both pieces evaluated and
+  /// one selected: the pair filter does not branch on q < 1 (true for about half of the
+  /// candidates, in no order a predictor could learn)
+  void value_and_gradient_factor(Real r, Real& w, Real& factor) const {
+    const Real q = r * inv_h;
+    const Real b = 2.0 - q;
+    const Real w_inner = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const Real w_outer = norm * 0.25 * b * b * b;
+    const Real factor_inner = norm * (-3.0 + 2.25 * q) * inv_h * inv_h;
+    const Real factor_outer = -norm * 0.75 * b * b * inv_h / r;
+    const bool inner = q < 1.0;
+    w = inner ? w_inner : w_outer;
+    factor = inner ? factor_inner : factor_outer;
   }
 };
 
