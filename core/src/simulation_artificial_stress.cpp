@@ -12,6 +12,28 @@
 
 namespace sphsand {
 
+namespace {
+
+/// True where the in-plane stress has certainly no principal value in tension, so that R_i = 0
+/// without the eigen solve (in plane strain the compressed half of a body or more, and a body
+/// at zero stress). 2D: both principal values of [a b; b c] are negative when a + c < 0 and
+/// ac - b^2 > 0; the margin 1e-10 (a + c)^2 keeps the larger one below -1e-10 |a + c|, far
+/// beyond the eigen solver's round-off, so the solver would have found no tension either.
+/// A zero stress has none. 3D: only the zero stress (the solver decides the rest).
+template <int D>
+bool no_principal_tension(const Mat3& s) {
+  if constexpr (D == 2) {
+    const Real a = s(0, 0), b = s(0, 1), c = s(1, 1);
+    if (a == 0.0 && b == 0.0 && c == 0.0) return true;
+    const Real tr = a + c;
+    return tr < 0.0 && a * c - b * b > 1e-10 * tr * tr;
+  } else {
+    return s.isZero(0.0);
+  }
+}
+
+}  // namespace
+
 template <int D>
 void Simulation<D>::compute_artificial_stress() {
   artificial_.setZero(p_.n_total, D * D);
@@ -19,6 +41,7 @@ void Simulation<D>::compute_artificial_stress() {
   for_each_particle(0, p_.n_total, [&](std::ptrdiff_t i) {
     if (!active_[i]) return;
     const Mat3 s = to_matrix(p_.sigma(i));
+    if (no_principal_tension<D>(s)) return;  // R_i = 0, as artificial_ holds: no eigen solve
     const Real rho2 = p_.density[i] * p_.density[i];
     Eigen::SelfAdjointEigenSolver<MatD<D>> eig(s.template topLeftCorner<D, D>());
     Vec<D> r = Vec<D>::Zero();
