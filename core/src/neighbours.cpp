@@ -119,7 +119,9 @@ void CellGrid<D>::find_candidates(const RowBlock<D>& position, const std::vector
   const int parts = max_threads();
   part_buffers.resize(parts);
   for_each_part(n, parts, [&](std::ptrdiff_t first, std::ptrdiff_t last, int k) {
-    std::vector<std::int32_t>& found = part_buffers[k];
+    // the buffer moved onto this thread's stack while it grows: the parts' vector headers
+    // share cache lines in part_buffers, and every push_back writes its header's end pointer
+    std::vector<std::int32_t> found = std::move(part_buffers[k]);
     found.clear();
     for (std::ptrdiff_t i = first; i < last; ++i) {
       if (!active[i]) continue;
@@ -131,6 +133,7 @@ void CellGrid<D>::find_candidates(const RowBlock<D>& position, const std::vector
       std::sort(found.begin() + start, found.end());
       offset[i + 1] = static_cast<std::int32_t>(found.size() - start);
     }
+    part_buffers[k] = std::move(found);
   });
   // the offsets are 32-bit (the pair lists' footprint): a total beyond 2^31 - 1 is refused, not wrapped
   std::int64_t total = 0;
