@@ -7,19 +7,26 @@ A window later in a collapse, at another spacing or time-step factor: `--aspect-
 `--cfl` the time-step factor, `--advance` the time in tc = sqrt(hi / g) to run before the
 windows, `--window` their number of steps, `--max-substep-strain` SIMSAND's sub-step bound.
 
+`--scene rings`: the peer benchmark's colliding rings instead (benchmarks/bench_peer.py, linear
+elastic, cubic spline, artificial stress), `--skip-steps` steps before the windows (the rings
+touch after about 250). `--json` also writes the result there (benchmarks/phase_compare.py).
+
     python benchmarks/profile_phases.py [--threads 1] [--particles 10000] [--model simsand]
         [--aspect-ratio 1.5 --spacing 0.002] [--cfl 0.8] [--advance 1.0] [--window 200] [--max-substep-strain 4e-4]
+    python benchmarks/profile_phases.py --scene rings [--skip-steps 300]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_engine import column_scene  # noqa: E402
+from bench_peer import rings_scene  # noqa: E402
 
 from sphsand import Simulation, _core  # noqa: E402
 from sphsand.record import characteristic_time  # noqa: E402
@@ -27,6 +34,9 @@ from sphsand.record import characteristic_time  # noqa: E402
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scene", choices=("column", "rings"), default="column")
+    ap.add_argument("--skip-steps", type=int, default=0, help="steps before the windows (after --advance)")
+    ap.add_argument("--json", type=Path, help="also write the result here")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--particles", type=int, default=10_000)
     ap.add_argument("--model", choices=("simsand", "drucker_prager"), default="simsand")
@@ -39,8 +49,11 @@ def main() -> None:
     args = ap.parse_args()
     if (args.aspect_ratio is None) != (args.spacing is None):
         ap.error("--aspect-ratio and --spacing go together")
+    if args.scene == "rings" and (args.aspect_ratio is not None or args.cfl is not None or args.advance > 0
+                                  or args.max_substep_strain is not None):
+        ap.error("--scene rings takes none of the column's options (--aspect-ratio, --cfl, --advance, ...)")
     _core.set_num_threads(args.threads)
-    scene = column_scene(args.model, args.particles)
+    scene = column_scene(args.model, args.particles) if args.scene == "column" else rings_scene()
     if args.aspect_ratio is not None:
         scene.update(spacing=args.spacing, column={"aspect_ratio": args.aspect_ratio})
     if args.cfl is not None:
@@ -54,6 +67,8 @@ def main() -> None:
         sim.step()
     if args.advance > 0:
         sim.advance(args.advance * characteristic_time(sim.scene))
+    for _ in range(args.skip_steps):
+        sim.step()
     best = None
     for _ in range(3):
         sim.engine.reset_phase_times()
@@ -65,10 +80,14 @@ def main() -> None:
         if best is None or per_step < best[0]:
             best = (per_step, phases)
     per_step, phases = best
-    print(f"{args.model} column, {sim.n_material} particles, {args.threads} thread(s): "
+    what = f"{args.model} column" if args.scene == "column" else "rings"
+    print(f"{what}, {sim.n_material} particles, {args.threads} thread(s): "
           f"{1e3 * per_step:.2f} ms a step, {sim.n_material / per_step / 1e6:.3f} x 10^6 particle-steps/s")
     for k, v in phases.items():
         print(f"  {k:<18} {1e3 * v:7.3f} ms")
+    if args.json:
+        args.json.write_text(json.dumps({"particles": sim.n_material, "threads": args.threads,
+                                         "ms": {"step": 1e3 * per_step, **{k: 1e3 * v for k, v in phases.items()}}}))
 
 
 if __name__ == "__main__":
