@@ -15,11 +15,11 @@ namespace sphsand {
 namespace {
 
 /// True where the in-plane stress has certainly no principal value in tension, so that R_i = 0
-/// without the eigen solve (in plane strain the compressed half of a body or more, and a body
-/// at zero stress). 2D: both principal values of [a b; b c] are negative when a + c < 0 and
-/// ac - b^2 > 0; the margin 1e-10 (a + c)^2 keeps the larger one below -1e-10 |a + c|, far
-/// beyond the eigen solver's round-off, so the solver would have found no tension either.
-/// A zero stress has none. 3D: only the zero stress (the solver decides the rest).
+/// without the eigen solve (a body in compression, or at zero stress). 2D: both principal
+/// values of [a b; b c] are negative when a + c < 0 and ac - b^2 > 0; the margin 1e-10 (a +
+/// c)^2 keeps the larger one below -1e-10 |a + c|, far beyond the eigen solver's round-off, so
+/// the solver would have found no tension either. A zero stress has none. 3D: only the zero
+/// stress (the solver decides the rest).
 template <int D>
 bool no_principal_tension(const Mat3& s) {
   if constexpr (D == 2) {

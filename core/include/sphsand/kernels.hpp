@@ -97,8 +97,8 @@ struct CubicSpline {
     return -norm * 0.75 * b * b * inv_h / r;
   }
   /// value(r) and gradient_factor(r) for r < 2h by their arithmetic, both pieces evaluated and
-  /// one selected: the pair filter does not branch on q < 1 (true for about half of the
-  /// candidates, in no order a predictor could learn)
+  /// one selected: the pair filter does not branch on q < 1 (true for a third of the pairs of
+  /// a square lattice at h = 1.5 dx, in no order a branch predictor could learn)
   void value_and_gradient_factor(Real r, Real& w, Real& factor) const {
     const Real q = r * inv_h;
     const Real b = 2.0 - q;
