@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -67,8 +68,8 @@ def main(argv=None) -> int:
     if args.threads != 1 and not args.sequential:
         ap.error(f"--threads {args.threads}: side by side each run has one core; allowed: --threads 1, "
                  "or --sequential")
-    if not args.sequential and (os.cpu_count() or 1) < 2:
-        ap.error("side by side needs two cores; allowed on this machine: --sequential")
+    if not args.sequential and ((os.cpu_count() or 1) < 2 or shutil.which("taskset") is None):
+        ap.error("side by side needs two cores and taskset (util-linux); allowed on this machine: --sequential")
     sites = {"this": build_this(), "ref": build_reference(args.ref)}
     rounds = []
     with tempfile.TemporaryDirectory() as tmp:
