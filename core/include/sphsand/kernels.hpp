@@ -77,9 +77,7 @@ struct CubicSpline {
   Real value(Real r) const {
     const Real q = r * inv_h;
     if (q >= 2.0) return 0.0;
-    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const Real b = 2.0 - q;
-    return norm * 0.25 * b * b * b;
+    return q < 1.0 ? inner_value(q) : outer_value(2.0 - q);
   }
   Real derivative(Real r) const {
     const Real q = r * inv_h;
@@ -92,24 +90,27 @@ struct CubicSpline {
   Real gradient_factor(Real r) const {
     const Real q = r * inv_h;
     if (q >= 2.0) return 0.0;
-    if (q < 1.0) return norm * (-3.0 + 2.25 * q) * inv_h * inv_h;
-    const Real b = 2.0 - q;
-    return -norm * 0.75 * b * b * inv_h / r;
+    return q < 1.0 ? inner_factor(q) : outer_factor(2.0 - q, r);
   }
-  /// value(r) and gradient_factor(r) for r < 2h by their arithmetic, both pieces evaluated and
-  /// one selected: the pair filter does not branch on q < 1 (true for a third of the pairs of
-  /// a square lattice at h = 1.5 dx, in no order a branch predictor could learn)
+  /// value(r) and gradient_factor(r) for r < 2h from the same pieces, both evaluated and one
+  /// selected: the pair filter does not branch on q < 1 (true for a third of the pairs of a
+  /// square lattice at h = 1.5 dx, in no order a branch predictor could learn)
   void value_and_gradient_factor(Real r, Real& w, Real& factor) const {
     const Real q = r * inv_h;
     const Real b = 2.0 - q;
-    const Real w_inner = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const Real w_outer = norm * 0.25 * b * b * b;
-    const Real factor_inner = norm * (-3.0 + 2.25 * q) * inv_h * inv_h;
-    const Real factor_outer = -norm * 0.75 * b * b * inv_h / r;
+    const Real w_inner = inner_value(q), w_outer = outer_value(b);
+    const Real factor_inner = inner_factor(q), factor_outer = outer_factor(b, r);
     const bool inner = q < 1.0;
     w = inner ? w_inner : w_outer;
     factor = inner ? factor_inner : factor_outer;
   }
+
+ private:
+  // the two pieces (q < 1 and 1 <= q < 2, b = 2 - q) of W and of dW/dr / r
+  Real inner_value(Real q) const { return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q); }
+  Real outer_value(Real b) const { return norm * 0.25 * b * b * b; }
+  Real inner_factor(Real q) const { return norm * (-3.0 + 2.25 * q) * inv_h * inv_h; }
+  Real outer_factor(Real b, Real r) const { return -norm * 0.75 * b * b * inv_h / r; }
 };
 
 /// Calls f(kernel) with the concrete kernel type chosen at run time, once, outside hot loops.
