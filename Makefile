@@ -19,7 +19,7 @@ $(VENV)/.installed: $(SOURCES)
 # developer install: editable, rebuilt on import after a C++ edit
 dev:
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q scikit-build-core pybind11 cmeel-eigen ninja
+	$(PY) -m pip install -q scikit-build-core pybind11 cmeel-eigen ninja wheel
 	$(PY) -m pip install -q --no-build-isolation -Ceditable.rebuild=true -Cbuild-dir=build/dev \
 	  -Ccmake.define.CMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF -e ".[test,workflow,vtk]"
 	touch $(VENV)/.installed

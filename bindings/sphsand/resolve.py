@@ -174,11 +174,22 @@ def _engine_numerics(config: dict) -> dict:
     numerics = dict(config["numerics"])
     if numerics.get("time_step") is None:
         numerics.pop("time_step", None)
-    for key in ("threads", "max_particles"):  # Python-side only
+    for key in ("threads", "max_particles", "order_seed"):  # Python-side only
         numerics.pop(key, None)
     if not math.isfinite(numerics["h_over_dx"] * float(config["spacing"])):
         raise ConfigError("scene: numerics.h_over_dx * spacing is not finite")
     return numerics
+
+
+def _storage_order(config: dict, n: int) -> np.ndarray | None:
+    """numerics.order_seed's permutation of the n material particles (row k of the engine's input
+    is lattice particle order[k]), or None for the lattice order. The engine's periodic re-sort by
+    cell is stable, so the order within a cell, hence the order of every neighbour sum, stays
+    seeded for the whole run: a round-off ensemble member with the same physics."""
+    seed = config["numerics"].get("order_seed")
+    if seed is None:
+        return None
+    return np.random.default_rng(int(seed)).permutation(n)
 
 
 def resolve(source) -> ResolvedScene:
@@ -194,6 +205,9 @@ def resolve(source) -> ResolvedScene:
     dim, dx = int(config["dimension"]), float(config["spacing"])
     gravity = _vector(config.get("gravity", [0.0] * (dim - 1) + [-9.81]), dim, "gravity")
     positions, velocities = _bodies(config, dim, dx)
+    storage_order = _storage_order(config, len(positions))
+    if storage_order is not None:  # the engine's input order; the record maps back through it
+        positions, velocities = positions[storage_order], velocities[storage_order]
     _check_output_times(config)
     walls = _walls(config, dim)
     extras = scene_extras.build(config, positions, material, gravity)
@@ -217,6 +231,8 @@ def resolve(source) -> ResolvedScene:
     if template:  # the template rebuilds these from the scene: keep the record's scene re-runnable
         for key in BUILT:
             resolved.pop(key, None)
+    if storage_order is not None:
+        extras["storage_order"] = storage_order
     derived = {"domain": {"lower": lower, "upper": upper}, "walls": walls, "n_particles": int(len(positions)),
                "smoothing_length": numerics["h_over_dx"] * dx}
     return ResolvedScene(config=resolved, engine=engine, dimension=dim, extras=extras, derived=derived)

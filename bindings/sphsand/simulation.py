@@ -5,8 +5,8 @@
 >>> sim.position                                             # live (N, D) view, no copy
 
 Views (`position`, `velocity`, `stress`, ...) are the engine's own storage in its current order
-(material particles are re-sorted by cell); `id` maps each row to the original particle index,
-and :meth:`field` returns a copy in the original order.
+(material particles are re-sorted by cell); `id` maps each row to the engine's input index,
+and :meth:`field` returns a copy in the original (lattice) order.
 """
 
 from __future__ import annotations
@@ -70,8 +70,12 @@ class Simulation:
         return list(self.engine.state_names)
 
     def field(self, name: str) -> np.ndarray:
-        """A copy of a field (a view name, a state name, 'p', 'q') in the original particle order."""
+        """A copy of a field (a view name, a state name, 'p', 'q') in the original particle order
+        (the lattice order, also when numerics.order_seed permuted the engine's input)."""
         order = np.argsort(self.engine.id, kind="stable")
+        seeded = self.scene.extras.get("storage_order")
+        if seeded is not None:  # input row k is lattice particle seeded[k]
+            order = order[np.argsort(seeded, kind="stable")]
         if name in VIEWS:
             return np.array(getattr(self.engine, name))[order]
         if name in self.state_names:

@@ -139,12 +139,56 @@ def ladder(study: dict) -> list:
     return sorted((float(dx) for dx in study.get("resolution", {}).get("ladder", [])), reverse=True)
 
 
+def ensemble_size(study: dict) -> int:
+    """The members of the study's round-off ensemble (resolution.ensemble), 1 without one."""
+    return int(study.get("resolution", {}).get("ensemble", 1))
+
+
 def ladder_variant(dx: float) -> str:
     return f"dx{dx * 1000:g}mm"
 
 
-def _ladder_variants(study: dict) -> list:
-    return [{"name": ladder_variant(dx), "spacing": dx} for dx in ladder(study)]
+def member_variant(rung: str | None, member: int) -> str:
+    """The variant of an ensemble's member at a ladder's rung (None without a ladder)."""
+    return f"{rung}_m{member}" if rung else f"m{member}"
+
+
+def _resolution_variants(study: dict) -> list:
+    """The variants a `resolution` block makes: one per ladder rung (coarse first), and per rung
+    one per ensemble member. Member 0 runs in the lattice order, member k > 0 with
+    numerics.order_seed = k: the same physics, another order of every floating-point sum."""
+    rungs = [({"name": ladder_variant(dx), "spacing": dx}) for dx in ladder(study)] or [{"name": None}]
+    n = ensemble_size(study)
+    if n == 1:
+        return rungs
+    out = []
+    for rung in rungs:
+        for k in range(n):
+            v = {**rung, "name": member_variant(rung["name"], k)}
+            if k:
+                v["numerics"] = {"order_seed": k}
+            out.append(v)
+    return out
+
+
+def members(study: dict) -> list:
+    """[(rung variant or None, member index or None, variant name)] of every variant a
+    `resolution` block makes, in the study's order."""
+    rungs = [ladder_variant(dx) for dx in ladder(study)] or [None]
+    n = ensemble_size(study)
+    return [(r, k if n > 1 else None, member_variant(r, k) if n > 1 else r) for r in rungs for k in range(n)]
+
+
+def figure_points(study: dict) -> list:
+    """The grid points whose records the deposit figures draw: every point without a ladder or
+    an ensemble; on a ladder its finest rung; in an ensemble its member 0."""
+    points = grid_points(study)
+    if "resolution" not in study:
+        return sorted(points)
+    finest = members(study)
+    keep = {name for rung, k, name in finest if (not ladder(study) or rung == ladder_variant(ladder(study)[-1]))
+            and not k}
+    return sorted(p for p, (a, e0, v) in points.items() if v in keep)
 
 
 # The cost model of a grid point, fitted to the paper grid at 2 mm on sphsand 0.1.0 (24 columns,
@@ -188,16 +232,26 @@ def runtime_minutes(study: dict, a: float, e0: float, variant: str | None = None
 
 
 def job_priorities(study: dict) -> dict:
-    """{label: priority} for the workflow's scheduler (higher first): on a ladder the coarse
-    rungs first, so that a partial result is useful early; within a rung (and without a
-    ladder) the longest runs first, so that the cores finish together."""
+    """{label: priority} for the workflow's scheduler (higher first): in an ensemble member 0 of
+    every point first, then member 1 and so on; within a member, on a ladder the coarse rungs
+    first, so that a partial result is useful early; within a rung (and without a ladder) the
+    longest runs first, so that the cores finish together."""
     points = grid_points(study)
     cost = {label: estimated_core_seconds(study, *point) for label, point in points.items()}
     order = sorted(points, key=lambda label: -cost[label])
-    rung = {ladder_variant(dx): k for k, dx in enumerate(ladder(study))}
+    tiers = {name: (k or 0, rung) for rung, k, name in members(study)} if "resolution" in study else {}
+    rung_rank = {ladder_variant(dx): k for k, dx in enumerate(ladder(study))}
+    levels = sorted({(k, rung_rank.get(rung, 0)) for k, rung in tiers.values()})
     n = len(order)
-    return {label: (len(rung) - rung.get(points[label][2], 0)) * n + (n - order.index(label)) if rung
-            else n - order.index(label) for label in points}
+
+    def tier(label):
+        variant = points[label][2]
+        if variant not in tiers:
+            return 0
+        k, rung = tiers[variant]
+        return len(levels) - 1 - levels.index((k, rung_rank.get(rung, 0)))
+
+    return {label: tier(label) * n + (n - order.index(label)) for label in points}
 
 
 def load_study(source, schema: str | Path | None = None) -> dict:
@@ -217,11 +271,12 @@ def load_study(source, schema: str | Path | None = None) -> dict:
         raise ConfigError(f"study: scene.material.model = {model!r} with grid.e0 = {study['grid']['e0']}; allowed: "
                           + ", ".join(map(repr, sands)) + " (the grid's e0 is a model's initial void ratio, "
                           f"initial_void_ratio; {model!r} has none)")
-    if "resolution" in study:  # the ladder's rungs become the study's variants, coarse first
-        generated = _ladder_variants(study)
+    if "resolution" in study:  # the ladder's rungs (and members) become the study's variants, coarse first
+        generated = _resolution_variants(study)
         if study.get("variants", generated) != generated:
-            raise ConfigError("study: resolution.ladder and variants together; allowed: one of the two (a ladder "
-                              "runs every grid point at every spacing)")
+            raise ConfigError(f"study: resolution.{' and resolution.'.join(sorted(study['resolution']))} and variants "
+                              "together; allowed: one of the two (a ladder runs every grid point at every spacing, "
+                              "an ensemble every grid point n times)")
         study["variants"] = generated
     if dotted_axes(study):  # the dotted axes' combinations become the study's variants
         if "variants" in study or "resolution" in study:

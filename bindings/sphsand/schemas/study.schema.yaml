@@ -60,8 +60,8 @@ properties:
   resolution:
     type: object
     additionalProperties: false
-    required: [ladder]
-    description: "a spacing ladder: every grid point runs at every spacing (coarse first), and collapse.nc gets a spacing dimension and the limit of the final runout and height as the spacing goes to zero, with an error bar, the observed order and a flag (Richardson extrapolation, docs/validation.md); not together with variants"
+    minProperties: 1
+    description: "a spacing ladder, a round-off ensemble or both: every grid point runs at every spacing (coarse first) and n times per spacing; collapse.nc gets a spacing dimension and the limit of the final measures as the spacing goes to zero, with an error bar, the observed order and a flag (Richardson extrapolation, docs/validation.md), and a member dimension with the ensemble's mean, standard deviation, min, max and count; not together with variants"
     properties:
       ladder:
         type: array
@@ -69,5 +69,10 @@ properties:
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0, maximum: 1}
         description: "particle spacings (m), any order; three or more give an observed order"
+      ensemble:
+        type: integer
+        minimum: 2
+        maximum: 64
+        description: "members per grid point (and rung): member 0 in the lattice order, member k with numerics.order_seed = k (the same physics, another order of the floating-point sums); their spread is the round-off uncertainty of a single run"
   t_samples: {type: integer, minimum: 2, maximum: 100000, default: 161, description: "points of the common t/tc axis"}
   t_max: {type: number, exclusiveMinimum: 0, maximum: 100, default: 8.0, description: "end of the common t/tc axis"}
