@@ -34,7 +34,7 @@ def run_variant(spec: dict, a: float, e0: float, variant: str) -> dict:
     return {
         "aspect_ratio": a, "e0": e0, "variant": variant, "stop_reason": out.stop_reason,
         "runout": float(ds.runout_final), "height": float(ds.height_final),
-        **{f"runout_gap{g:g}": probe.runout(positions, g) for g in GAPS},
+        **{f"runout_gap{g:g}": probe.connected_runout(positions, g) for g in GAPS},
         **{f"share_{k}": float(ds[f"work_{k}"].values[-1]) / released for k in ("stress", "viscous", "friction")},
         "steps": int(out.sim.steps), "wall_time_s": time.perf_counter() - t0, "engine": _core.git_revision,
     }

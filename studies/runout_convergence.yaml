@@ -2,7 +2,7 @@
 # the fixed base, 10 to 2 mm, four members per rung (the storage order seeded), at the paper
 # study's time-step factor. Every runout measure's ensemble mean, spread and ladder limit:
 # docs/validation.md, "The runout: which measure converges" (analysis/runout_convergence.py).
-# Long: about 3.5 core-hours, most of it the a = 7 column at 2 mm.
+# Long: about 7 core-hours (3.5 h on two cores), most of it the a = 7 column at 2 mm.
 name: runout_convergence
 description: "a = 0.5, 1.5, 7, e0 = 0.95, fixed base: spacing 10 to 2 mm, four-member round-off ensembles, cfl 0.8"
 scene:

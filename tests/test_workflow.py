@@ -86,9 +86,12 @@ def test_combined_dataset_structure(tiny_result):
         assert np.allclose(ds.height_lube, [0.5, 1.0])
         # at the release only the geostatic settlement has moved the particles (micrometres)
         assert np.all(np.abs(ds.runout.isel(t=0)) < 1e-3) and np.all(np.isfinite(ds.runout_final))
-        # the front by a wider gap reaches at least as far
-        assert ds.runout_final_wide.dims == ("aspect_ratio", "e0")
-        assert np.all(ds.runout_final_wide >= ds.runout_final - 1e-12)
+        # every runout measure, final and in time; the connected front by a wider gap reaches at least as far
+        for name in ("runout_connected", "runout_connected_wide", "runout_thickness", "runout_q99", "runout_q995",
+                     "runout_extrapolated"):
+            assert ds[f"{name}_final"].dims == ("aspect_ratio", "e0") and ds[name].dims == ("aspect_ratio", "e0", "t")
+        assert np.all(ds.runout_connected_wide_final >= ds.runout_connected_final - 1e-12)
+        assert np.all(ds.runout_q995_final >= ds.runout_q99_final)
         for name in ds.data_vars:
             assert "long_name" in ds[name].attrs, name
         assert ds.t.attrs["units"] == "1"

@@ -41,7 +41,9 @@ def deviation_table(full) -> pd.DataFrame:
     and that deviation's numerical error (the limit's error bar over Lube's value), with the
     convergence flag. A single-spacing study of the column template carries the error expected
     at its spacing from the project's convergence study (sphsand.accuracy) and the converged
-    value it implies, both estimates."""
+    value it implies, both estimates. Every runout measure is given beside the primary one; in
+    an ensemble the values are the members' means, with their standard deviations."""
+    from .probes import RUNOUT_MEASURES
     from .study import finest
 
     ds = finest(full)
@@ -61,9 +63,13 @@ def deviation_table(full) -> pd.DataFrame:
                         f"{what}_order": float(q.convergence_order.sel(quantity=what)),
                         f"{what}_flag": FLAGS[int(q.convergence_flag.sel(quantity=what))],
                     })
-            if "runout_final_wide" in p:  # the front by a wider gap: the measure's own uncertainty
-                extra["runout_wide"] = float(p.runout_final_wide)
-                extra["runout_wide_deviation"] = float(p.runout_final_wide) / lube_runout(float(a)) - 1.0
+            if "members_used" in p:  # an ensemble: the means' spread over the members
+                extra.update(members=int(p.members_used), runout_std=float(p.runout_final_std),
+                             height_std=float(p.height_final_std))
+            for name in RUNOUT_MEASURES:  # every measure of the front beside the primary one
+                if f"{name}_final" in p:
+                    extra[name] = float(p[f"{name}_final"])
+                    extra[f"{name}_deviation"] = float(p[f"{name}_final"]) / lube_runout(float(a)) - 1.0
             for what in ("runout", "height"):
                 if f"{what}_expected_error" in p and "runout_limit" not in full:
                     expected = float(p[f"{what}_expected_error"])

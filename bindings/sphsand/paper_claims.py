@@ -18,9 +18,11 @@ with the measured range, the criterion and the number of slices that meet it; fo
 the runout also how many meet it with the front taken by gaps twice as wide
 (`runout_final_wide`, sphsand.probes): an order that holds by one gap and not by the other
 turns on a thin tongue of the deposit, not on its body. The criteria are
-the paper's words made measurable, written out in each row; a difference between densities
-that is smaller than the study's round-off spread decides nothing, so read an ordering
-together with docs/validation.md's spread at the study's spacing.
+the paper's words made measurable, written out in each row. A difference between densities
+that is smaller than the round-off spread decides nothing: in a study with a round-off ensemble
+each order claim also gets a `significance` (holds / reversed / not resolved), every
+neighbouring pair of means judged decided only where it differs by more than twice the pair's
+combined standard error, and `pairs` counts them.
 """
 
 from __future__ import annotations
@@ -111,7 +113,10 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
             rows.append({
                 "aspect_ratio": float(a), "e0": float(e0),
                 "runout_final": final, "height_final": float(p.height_final),
-                "runout_final_wide": float(p.runout_final_wide) if "runout_final_wide" in p else np.nan,
+                "runout_final_wide": (float(p.runout_connected_wide_final) if "runout_connected_wide_final" in p
+                                      else float(p.runout_final_wide) if "runout_final_wide" in p else np.nan),
+                "runout_final_se": _standard_error(p, "runout_final"),
+                "height_final_se": _standard_error(p, "height_final"),
                 "t_peak_speed": float(tt[peak]),
                 "start_speed_share": float(speed[0] / speed[peak]) if speed[peak] > 0 else np.nan,
                 "rest_speed_share": float(abs(speed[moving][-1]) / speed[peak]) if speed[peak] > 0 else np.nan,
@@ -122,14 +127,56 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _standard_error(p: xr.Dataset, name: str) -> float:
+    """The standard error of an ensemble's mean final value (NaN without an ensemble)."""
+    if f"{name}_std" not in p or "members_used" not in p or int(p.members_used) < 2:
+        return np.nan
+    return float(p[f"{name}_std"]) / np.sqrt(int(p.members_used))
+
+
+#: a difference between two ensemble means decides an order only beyond this many combined standard errors
+SIGNIFICANCE = 2.0
+
+
+def _pair_verdicts(values: np.ndarray, errors: np.ndarray, increasing: bool) -> list[str]:
+    """Per neighbouring pair of a slice: 'holds' or 'reversed' where the difference of the two
+    means exceeds SIGNIFICANCE times their combined standard error, else 'not resolved'."""
+    out = []
+    for k in range(len(values) - 1):
+        step = values[k + 1] - values[k]
+        se = float(np.hypot(errors[k], errors[k + 1]))
+        if not np.isfinite(se) or abs(step) <= SIGNIFICANCE * se:
+            out.append("not resolved")
+        else:
+            out.append("holds" if (step > 0) == increasing else "reversed")
+    return out
+
+
+def significance(verdicts: list[str], ensemble: bool) -> str:
+    """A row's verdict from its pairs': holds (every pair significant as claimed), reversed
+    (every pair significant the other way), not resolved; 'no ensemble' without standard errors,
+    'no slice' where the grid has none the claim applies to."""
+    if not ensemble:
+        return "no ensemble"
+    if not verdicts:
+        return "no slice"
+    if verdicts and all(v == "holds" for v in verdicts):
+        return "holds"
+    if verdicts and all(v == "reversed" for v in verdicts):
+        return "reversed"
+    return "not resolved"
+
+
 def _ordered(values: np.ndarray, increasing: bool) -> bool:
     step = np.diff(values)
     return bool(np.all(step > 0) if increasing else np.all(step < 0))
 
 
-def _orders(m: pd.DataFrame, by: str, along: str, what: str, increasing: bool, where) -> tuple[int, int, str]:
-    """How many slices (fixed `by`, over `along`) order `what` as claimed; the slices that do not."""
-    met, total, misses = 0, 0, []
+def _orders(m: pd.DataFrame, by: str, along: str, what: str, increasing: bool, where) -> tuple[int, int, str, list]:
+    """How many slices (fixed `by`, over `along`) order `what` as claimed; the slices that do not;
+    the verdict of each neighbouring pair by the ensemble's standard errors (_pair_verdicts)."""
+    met, total, misses, verdicts = 0, 0, [], []
+    se = f"{what}_se"
     for key, s in m[where(m[by])].groupby(by):
         s = s.sort_values(along)
         if len(s) < 2:
@@ -139,7 +186,9 @@ def _orders(m: pd.DataFrame, by: str, along: str, what: str, increasing: bool, w
             met += 1
         else:
             misses.append(f"{by} = {key:g}: " + " / ".join(f"{v:.3f}" for v in s[what].values))
-    return met, total, "; ".join(misses)
+        errors = s[se].values if se in s else np.full(len(s), np.nan)
+        verdicts += _pair_verdicts(s[what].values, errors, increasing)
+    return met, total, "; ".join(misses), verdicts
 
 
 def _range(values: pd.Series, unit: str = "") -> str:
@@ -154,27 +203,32 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
     m = column_measures(ds)  # of the finest rung on a ladder
     rows = []
 
-    def add(claim, criterion, measured, met, total, misses="", met_wide=np.nan):
+    ensemble = not m.empty and bool(m.runout_final_se.notna().all())
+
+    def add(claim, criterion, measured, met, total, misses="", met_wide=np.nan, verdicts=None):
         rows.append({"claim": claim, "criterion": criterion, "measured": measured,
                      "met": met, "of": total, "holds": bool(total) and met == total, "exceptions": misses,
-                     "met_wide_gap": met_wide})
+                     "met_wide_gap": met_wide,
+                     "significance": significance(verdicts, ensemble) if verdicts is not None else "",
+                     "pairs": ", ".join(f"{verdicts.count(v)} {v}" for v in ("holds", "reversed", "not resolved")
+                                        if verdicts.count(v)) if verdicts is not None and ensemble else ""})
 
     wide = bool(m.get("runout_final_wide", pd.Series(dtype=float)).notna().all()) and not m.empty
 
     def orders(by, along, what, increasing, where):
         """_orders, and for the runout the count with the front by the wider gap too."""
-        met, total, misses = _orders(m, by, along, what, increasing, where)
+        met, total, misses, verdicts = _orders(m, by, along, what, increasing, where)
         met_wide = (_orders(m, by, along, "runout_final_wide", increasing, where)[0]
                     if what == "runout_final" and wide else np.nan)
-        return met, total, misses, met_wide
+        return met, total, misses, met_wide, verdicts
 
     if m.empty:
         return pd.DataFrame(rows, columns=["claim", "criterion", "measured", "met", "of", "holds", "exceptions",
-                                           "met_wide_gap"])
+                                           "met_wide_gap", "significance", "pairs"])
     if channel:
-        met, total, misses, met_wide = orders("aspect_ratio", "e0", "runout_final", False, lambda s: s > -np.inf)
+        met, total, misses, met_wide, verdicts = orders("aspect_ratio", "e0", "runout_final", False, lambda s: s > -np.inf)
         add("channel: the denser sand runs out farther (Fig. 5)", "final runout falls as e0 grows",
-            " / ".join(f"{v:.3f}" for v in m.sort_values("e0").runout_final), met, total, misses, met_wide)
+            " / ".join(f"{v:.3f}" for v in m.sort_values("e0").runout_final), met, total, misses, met_wide, verdicts)
         return pd.DataFrame(rows)
     n = len(m)
     gate = fill_defaults({**study.get("scene", {}), "column": study.get("scene", {}).get("column", {})})["column"].get("gate", {})
@@ -197,19 +251,19 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
         "; ".join(f"a = {r.aspect_ratio:g}, e0 = {r.e0:g}: {r.t_rest:.2f}" for r in m[~ceased].itertuples()))
     everywhere = lambda s: s > -np.inf  # noqa: E731
     for what in ("runout_final", "height_final"):
-        met, total, misses, met_wide = orders("e0", "aspect_ratio", what, True, everywhere)
+        met, total, misses, met_wide, verdicts = orders("e0", "aspect_ratio", what, True, everywhere)
         add(f"same e0: the {what.split('_')[0]} grows with a", f"final {what.split('_')[0]} rises with a at every e0",
-            f"{total} values of e0", met, total, misses, met_wide)
+            f"{total} values of e0", met, total, misses, met_wide, verdicts)
     tall, low = (lambda s: s > 1.15), (lambda s: s < 1.15)
-    met, total, misses, met_wide = orders("aspect_ratio", "e0", "runout_final", True, tall)
+    met, total, misses, met_wide, verdicts = orders("aspect_ratio", "e0", "runout_final", True, tall)
     add("a > 1.15: the denser column runs out less", "final runout rises with e0 at every a > 1.15",
-        f"{total} aspect ratios", met, total, misses, met_wide)
-    met, total, misses = _orders(m, "aspect_ratio", "e0", "height_final", False, tall)
+        f"{total} aspect ratios", met, total, misses, met_wide, verdicts)
+    met, total, misses, verdicts = _orders(m, "aspect_ratio", "e0", "height_final", False, tall)
     add("a > 1.15: the denser column stands higher", "final height falls as e0 grows at every a > 1.15",
-        f"{total} aspect ratios", met, total, misses)
-    met, total, misses, met_wide = orders("aspect_ratio", "e0", "runout_final", True, low)
+        f"{total} aspect ratios", met, total, misses, verdicts=verdicts)
+    met, total, misses, met_wide, verdicts = orders("aspect_ratio", "e0", "runout_final", True, low)
     add("a < 1.15: the runout grows with e0", "final runout rises with e0 at every a < 1.15",
-        f"{total} aspect ratios", met, total, misses, met_wide)
+        f"{total} aspect ratios", met, total, misses, met_wide, verdicts)
     short = m[m.aspect_ratio < 1.15]
     kept = short.top_loss_spacings <= 1.0
     add("a < 1.15: the top stays at its initial height", "final height within one particle spacing of hi",
@@ -222,7 +276,7 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
         f"height above hi by at least half a spacing before {UPLIFT_WINDOW:g} tc, at the smallest e0",
         f"{gate_note}: uplift " + _range(densest.uplift_spacings, " spacings"), int(lifted.sum()), len(densest),
         "; ".join(f"a = {r.aspect_ratio:g}: {r.uplift_spacings:.2f}" for r in densest[~lifted].itertuples()))
-    met, total, misses = _orders(m, "aspect_ratio", "e0", "uplift_spacings", False, everywhere)
+    met, total, misses, _ = _orders(m, "aspect_ratio", "e0", "uplift_spacings", False, everywhere)
     add("a denser column rises more (Fig. 14)", "the early uplift falls as e0 grows at every a",
         f"{gate_note}: {total} aspect ratios", met, total, misses)
     return pd.DataFrame(rows)

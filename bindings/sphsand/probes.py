@@ -1,20 +1,18 @@
 """What a run measures: energies, the flow front and deposit height, snapshots, energy guard.
 
-Flow front d and deposit height h (documented definition, robust to flying particles):
-  along the flow axis (x), particle coordinates are sorted from the back wall; d is the last
-  coordinate before the first gap wider than `gap` (default 3 dx) with no particle in it, plus
-  dx/2 (the particle's half width). An isolated particle thrown ahead of the front is thus beyond
-  a gap and does not count. h is defined the same way along the vertical axis, from the base.
-  At t = 0 this gives exactly d = di and h = hi for a lattice-filled column.
-  A front that thins to a line of particles parts at gaps near `gap`, so the record also keeps
-  the final runout by a gap twice as wide (`runout_final_wide`): where the two differ, the
-  runout of that run is only known to within their difference (a deposit's tongue, not its body).
+The flow front d is measured in several ways (sphsand.fronts; docs/outputs.md, *The runout
+measures*), each recorded as a normalised runout (d - di)/di; `runout` and `front` are those of
+the primary measure, PRIMARY_RUNOUT. The deposit height h is the connected extent upwards from
+the base: the last height before the first gap wider than 3 dx with no particle in it, plus
+dx/2 (a particle in flight is beyond a gap). At t = 0 a lattice-filled column gives d = di by
+every measure but the mass quantiles, and h = hi.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from . import fronts
 from .simulation import Simulation, stress_invariants
 
 
@@ -36,20 +34,22 @@ def failure_line(initial: np.ndarray, eps_d: np.ndarray, spacing: float, thresho
     return xs, zs
 
 
-#: the gap (in spacings) of the record's runout and height, and the wider one of runout_final_wide
-GAP = 3.0
-WIDE_GAP = 6.0
+GAP, WIDE_GAP, connected_extent = fronts.GAP, fronts.WIDE_GAP, fronts.connected_extent
 
+#: the deposit thickness h_c of the thickness and extrapolated fronts when output.front_thickness is not given (m)
+FRONT_THICKNESS = 0.01
 
-def connected_extent(coord: np.ndarray, origin: float, spacing: float, gap_factor: float = GAP) -> float:
-    """Distance from `origin` to the end of the gap-free run of `coord` that starts at the origin."""
-    c = np.sort(np.asarray(coord) - origin)
-    c = c[c >= -spacing]
-    if c.size == 0:
-        return 0.0
-    jumps = np.nonzero(np.diff(c) > gap_factor * spacing)[0]
-    end = c[jumps[0]] if jumps.size else c[-1]
-    return float(end + 0.5 * spacing)
+#: {record name: long name} of the runout measures, each (d - di)/di of its front d
+RUNOUT_MEASURES = {
+    "runout_connected": f"normalized runout of the connected front (gaps of {GAP:g} spacings)",
+    "runout_connected_wide": f"normalized runout of the connected front (gaps of {WIDE_GAP:g} spacings)",
+    "runout_thickness": "normalized runout of the front at the deposit thickness h_c",
+    "runout_q99": "normalized runout of the front with 1 % of the mass beyond it",
+    "runout_q995": "normalized runout of the front with 0.5 % of the mass beyond it",
+    "runout_extrapolated": "normalized runout of the free surface between h_c and 2 h_c extrapolated to zero thickness",
+}
+#: the measure recorded as `runout` (and `front`): chosen by its convergence (docs/outputs.md)
+PRIMARY_RUNOUT = "runout_connected"
 
 
 class BaseProbe:
@@ -77,20 +77,42 @@ class CollapseProbe(BaseProbe):
         self.di = geo["di"]
         self.axis, self.sign = geo.get("axis", 0), geo.get("sign", 1.0)  # the flow axis (a custom scene's probe)
         self.dx = scene.config["spacing"]
+        self.front_thickness = float(scene.config.get("output", {}).get("front_thickness", FRONT_THICKNESS))
 
-    def runout(self, positions: np.ndarray, gap_factor: float = GAP) -> float:
-        """(d - di)/di of material positions, d the connected extent with gaps of gap_factor dx."""
-        return (connected_extent(self.sign * positions[:, self.axis], self.origin_x, self.dx, gap_factor) - self.di) / self.di
+    def connected_runout(self, positions: np.ndarray, gap_factor: float = GAP) -> float:
+        """(d - di)/di of the connected front with gaps of gap_factor dx."""
+        along = self.sign * positions[:, self.axis] - self.origin_x
+        return (connected_extent(along, 0.0, self.dx, gap_factor) - self.di) / self.di
+
+    def fronts(self, positions: np.ndarray, mass) -> dict:
+        """{measure: front d (m)} of material positions and masses."""
+        along = self.sign * positions[:, self.axis] - self.origin_x
+        up = positions[:, -1] - self.base_z
+        dx, h_c = self.dx, self.front_thickness
+        return {
+            "runout_connected": connected_extent(along, 0.0, dx, GAP),
+            "runout_connected_wide": connected_extent(along, 0.0, dx, WIDE_GAP),
+            "runout_thickness": fronts.thickness_front(along, up, dx, h_c),
+            "runout_q99": fronts.mass_quantile_front(along, mass, dx, 0.01),
+            "runout_q995": fronts.mass_quantile_front(along, mass, dx, 0.005),
+            "runout_extrapolated": fronts.extrapolated_front(along, up, dx, h_c),
+        }
+
+    def runouts(self, positions: np.ndarray, mass) -> dict:
+        """{measure: (d - di)/di} of material positions and masses."""
+        return {name: (d - self.di) / self.di for name, d in self.fronts(positions, mass).items()}
 
     def __call__(self, sim: Simulation) -> dict:
         out = super().__call__(sim)
-        x = sim.position
-        d = connected_extent(self.sign * x[:, self.axis], self.origin_x, self.dx)
+        x = np.asarray(sim.position)
+        d = self.fronts(x, np.asarray(sim.mass))
         h = connected_extent(x[:, -1], self.base_z, self.dx)
-        out["front"] = d
+        out["front"] = d[PRIMARY_RUNOUT]
         out["top"] = h
-        out["runout"] = (d - self.di) / self.di
+        out["runout"] = (d[PRIMARY_RUNOUT] - self.di) / self.di
         out["height"] = h / self.di
+        for name, front in d.items():
+            out[name] = (front - self.di) / self.di
         return out
 
 

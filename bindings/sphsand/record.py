@@ -17,9 +17,10 @@ import xarray as xr
 from . import _core, __version__, accuracy, probes
 
 SERIES_META = {
-    "runout": ("1", "normalized runout (d - di)/di"),
+    "runout": ("1", f"normalized runout (d - di)/di of the primary front ({probes.PRIMARY_RUNOUT})"),
+    **{name: ("1", long_name) for name, long_name in probes.RUNOUT_MEASURES.items()},
     "height": ("1", "normalized deposit height h/di"),
-    "front": ("m", "flow front position d from the back wall"),
+    "front": ("m", "flow front position d from the back wall (the primary front)"),
     "top": ("m", "deposit height h above the base"),
     "kinetic_energy": ("J", "kinetic energy of the material (per metre of thickness in 2D)"),
     "potential_energy": ("J", "gravitational potential energy -sum m g.x"),
@@ -34,6 +35,10 @@ SNAPSHOT_META = {
     "void_ratio": ("1", "void ratio e"),
     "deviatoric_plastic_strain": ("1", "deviatoric plastic strain eps_d^p"),
 }
+
+
+#: the series whose last value the record keeps as `<name>_final`
+FINAL_SERIES = ("runout", "height", *probes.RUNOUT_MEASURES)
 
 
 def characteristic_time(scene) -> float:
@@ -54,16 +59,14 @@ def build(outcome) -> xr.Dataset:
     for name, values in outcome.series.values.items():
         units, long_name = SERIES_META.get(name, ("1", name))
         ds[name] = ("t", np.asarray(values, dtype=float), {"units": units, "long_name": long_name})
-    for name in ("runout", "height"):
+    for name in FINAL_SERIES:
         if name in ds:
             ds[f"{name}_final"] = ((), float(ds[name].values[-1]) if ds.sizes["t"] else np.nan,
                                    {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
     probe = probes.for_scene(scene)
-    if "runout_final" in ds and isinstance(probe, probes.CollapseProbe):
-        ds["runout_final_wide"] = ((), probe.runout(np.asarray(sim.position), probes.WIDE_GAP), {
-            "units": "1", "long_name": f"final normalized runout, the front by gaps of {probes.WIDE_GAP:g} spacings",
-            "comment": f"runout_final takes gaps of {probes.GAP:g}; where the two differ the front is a thin "
-                       "tongue that parts, and the runout is known only to within their difference"})
+    if isinstance(probe, probes.CollapseProbe) and "runout_final" in ds:
+        ds["runout_final"].attrs["comment"] = f"the primary measure: {probes.PRIMARY_RUNOUT}_final"
+        ds["runout_thickness_final"].attrs["comment"] = f"h_c = {probe.front_thickness:g} m"
     ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
     expected = accuracy.for_scene(scene)
     if expected is not None and "runout_final" in ds:

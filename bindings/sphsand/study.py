@@ -20,7 +20,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, checkpoint, io, probes, richardson, runner
+from . import _core, __version__, checkpoint, ensemble, io, probes, record, richardson, runner
 from .config import ConfigError, fill_defaults, model_schemas, read_yaml, validate
 from .materials import parameter_names
 from .resolve import resolve
@@ -399,20 +399,50 @@ def _series_on_grid(ds: xr.Dataset, name: str, t: np.ndarray) -> np.ndarray:
     return out
 
 
-def _wide_runout(ds: xr.Dataset, run: xr.Dataset) -> float:
-    """The record's runout_final_wide; for a record written before it existed, the same from its
-    last snapshot when that is the final state; NaN otherwise."""
-    if "runout_final_wide" in run:
-        return float(run["runout_final_wide"])
+def _final_measures(ds: xr.Dataset, run: xr.Dataset) -> dict:
+    """{measure_final: value} of every runout measure (sphsand.probes.RUNOUT_MEASURES) and the
+    height: the record's; for a record written before a measure existed, the measure from its last
+    snapshot when that is the final state (the particles' masses equal, as on the lattice); NaN
+    otherwise."""
+    names = [f"{name}_final" for name in record.FINAL_SERIES]
+    out = {name: float(run[name]) for name in names if name in run}
+    if _before_measures(run):  # its runout is the connected front: the primary comes from the snapshot
+        out["runout_connected_final"] = out.pop("runout_final")
+    if len(out) == len(names):
+        return out
+    lost = {name: np.nan for name in names if name not in out}
     if "position" not in run or "snapshot_t" not in run or not run.sizes.get("t"):
-        return np.nan
+        return {**out, **lost}
     if abs(float(run.snapshot_t.values[-1]) - float(run.t.values[-1])) > 1e-9:
-        return np.nan
+        return {**out, **lost}
     probe = probes.for_scene(resolve(json.loads(ds.attrs["scene"])))
     if not isinstance(probe, probes.CollapseProbe):
-        return np.nan
+        return {**out, **lost}
     x = run.position.isel(snapshot=-1).values
-    return probe.runout(x[np.isfinite(x).all(axis=1)], probes.WIDE_GAP)
+    x = x[np.isfinite(x).all(axis=1)]
+    measured = {f"{k}_final": v for k, v in probe.runouts(x, np.ones(len(x))).items()}
+    measured["runout_final"] = measured[f"{probes.PRIMARY_RUNOUT}_final"]
+    return {**out, **{name: measured.get(name, np.nan) for name in lost}}
+
+
+def _before_measures(run: xr.Dataset) -> bool:
+    """Whether a record was written before the runout measures: its `runout` is the connected front."""
+    return "runout" in run and "runout_connected" not in run
+
+
+def _series(run: xr.Dataset, name: str) -> str | None:
+    """The record's variable that holds series `name` (a record from before the runout measures
+    holds the connected front as `runout`, and no primary unless that is the connected front)."""
+    if _before_measures(run):
+        if name == "runout_connected":
+            return "runout"
+        if name == "runout":
+            return "runout" if probes.PRIMARY_RUNOUT == "runout_connected" else None
+    return name if name in run else None
+
+
+#: the time series collapse.nc carries on its common t axis
+COMBINED_SERIES = ("runout", "height", "kinetic_energy", *probes.RUNOUT_MEASURES)
 
 
 def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
@@ -423,9 +453,9 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     e_vals = sorted(float(e) for e in study["grid"]["e0"])
     t = np.linspace(0.0, float(study["t_max"]), int(study["t_samples"]))
     shape = (len(v_vals), len(a_vals), len(e_vals))
-    series = {k: np.full(shape + (t.size,), np.nan) for k in ("runout", "height", "kinetic_energy")}
-    finals = {k: np.full(shape, np.nan) for k in ("runout_final", "height_final", "runout_expected_error",
-                                                   "height_expected_error", "runout_final_wide")}
+    series = {k: np.full(shape + (t.size,), np.nan) for k in COMBINED_SERIES}
+    final_names = [f"{name}_final" for name in record.FINAL_SERIES]
+    finals = {k: np.full(shape, np.nan) for k in (*final_names, "runout_expected_error", "height_expected_error")}
     meta_f = {k: np.full(shape, np.nan) for k in ("spacing", "wall_time", "tc")}
     meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed", "dimension")}
     reason = np.full(shape, "missing", dtype=object)
@@ -441,11 +471,12 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         run = ds.isel(aspect_ratio=0, e0=0, **({"variant": 0} if variant is not None else {}))
         failed = int(ds.attrs["failed"])
         for name, arr in series.items():
-            arr[key] = _series_on_grid(run, name, t)
+            source = _series(run, name)
+            if source is not None:
+                arr[key] = _series_on_grid(run, source, t)
         if not failed:
-            finals["runout_final"][key] = float(run["runout_final"])
-            finals["height_final"][key] = float(run["height_final"])
-            finals["runout_final_wide"][key] = _wide_runout(ds, run)
+            for name, value in _final_measures(ds, run).items():
+                finals[name][key] = value
             for name in ("runout_expected_error", "height_expected_error"):
                 if name in run:
                     finals[name][key] = float(run[name])
@@ -473,16 +504,14 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         "t": ("t", t, {"units": "1", "long_name": "normalized time t/tc"}),
     }
     out_ds = xr.Dataset(coords=coords)
-    out_ds["runout"] = (dims3, series["runout"], {"units": "1", "long_name": "normalized runout (d - di)/di"})
-    out_ds["height"] = (dims3, series["height"], {"units": "1", "long_name": "normalized deposit height h/di"})
-    out_ds["kinetic_energy"] = (dims3, series["kinetic_energy"], {"units": "J", "long_name": "kinetic energy (per metre in 2D)"})
-    out_ds["runout_final"] = (dims2, finals["runout_final"], {"units": "1", "long_name": "final normalized runout"})
-    out_ds["height_final"] = (dims2, finals["height_final"], {"units": "1", "long_name": "final normalized deposit height"})
-    if np.isfinite(finals["runout_final_wide"]).any():
-        out_ds["runout_final_wide"] = (dims2, finals["runout_final_wide"], {
-            "units": "1", "long_name": f"final normalized runout, the front by gaps of {probes.WIDE_GAP:g} spacings",
-            "comment": "where it differs from runout_final the front is a thin tongue that parts: the runout is "
-                       "known only to within the difference"})
+    for name in COMBINED_SERIES:
+        if name == "runout" or np.isfinite(series[name]).any():
+            units, long_name = record.SERIES_META[name]
+            out_ds[name] = (dims3, series[name], {"units": units, "long_name": long_name})
+    for name in final_names:
+        if name in ("runout_final", "height_final") or np.isfinite(finals[name]).any():
+            out_ds[name] = (dims2, finals[name], {"units": "1", "long_name": f"final {record.SERIES_META[name[:-6]][1]}"})
+    out_ds["runout_final"].attrs["comment"] = f"the primary measure: {probes.PRIMARY_RUNOUT}_final"
     for what in ("runout", "height"):
         if np.isfinite(finals[f"{what}_expected_error"]).any():
             out_ds[f"{what}_expected_error"] = (dims2, finals[f"{what}_expected_error"], {
@@ -505,8 +534,12 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     out_ds["engine_revision"] = (dims2, revision.astype(str), {"long_name": "git revision of the engine that ran the point (its wall time belongs to it)"})
     if v_vals == [None]:
         out_ds = out_ds.isel(variant=0, drop=True)
-    elif ladder(study):
-        out_ds = _with_spacing_dimension(out_ds, study)
+    else:
+        if ensemble_size(study) > 1:
+            out_ds = ensemble.with_member_dimension(out_ds, [r for r, k, n in members(study) if not k],
+                                                    ensemble_size(study), member_variant)
+        if ladder(study):
+            out_ds = _with_spacing_dimension(out_ds, study)
     out_ds.attrs.update({"Conventions": "CF-1.8", "title": f"sphsand study {study['name']}",
                          "source": f"sphsand {__version__}", "engine_version": _core.version,
                          "git_revision": _core.git_revision, "engine_identity": _core.engine_identity,
@@ -524,40 +557,54 @@ FLAG_ATTRS = {"flag_values": np.array(sorted(richardson.FLAGS), dtype=np.int8),
 
 def _with_spacing_dimension(ds: xr.Dataset, study: dict) -> xr.Dataset:
     """A ladder study's collapse.nc: the rungs as a `spacing` dimension (coarse to fine), and per
-    grid point the final runout's and height's limit as the spacing goes to zero, their error
-    bars, the observed orders and the flags (sphsand.richardson)."""
+    grid point, for the final height and every final runout measure, the limit as the spacing
+    goes to zero, its error bar, the observed order and the flag (sphsand.richardson). In an
+    ensemble the ladder takes the rungs' ensemble means, and the error bar folds in the finest
+    rung's ensemble standard deviation (in quadrature): the limit is never known better than a
+    single run's round-off allows."""
     spacings = np.array(ladder(study))
     ds = ds.drop_vars("spacing").rename({"variant": "spacing"})
     ds = ds.assign_coords(spacing=("spacing", spacings, {"units": "m", "long_name": "particle spacing of the ladder's rung"}))
-    shape = (2, ds.sizes["aspect_ratio"], ds.sizes["e0"])
+    in_ensemble = "member" in ds.dims
+    quantities = [q for q in ("runout", "height", *probes.RUNOUT_MEASURES) if f"{q}_final" in ds]
+    shape = (len(quantities), ds.sizes["aspect_ratio"], ds.sizes["e0"])
     limit, error, order = (np.full(shape, np.nan) for _ in range(3))
     flag = np.zeros(shape, np.int8)
-    for q, name in enumerate(("runout_final", "height_final")):
+    for q, name in enumerate(quantities):
+        values = ds[f"{name}_final_mean" if in_ensemble else f"{name}_final"].values
+        spread = ds[f"{name}_final_std"].values[-1] if in_ensemble else np.zeros(shape[1:])
         for i in range(shape[1]):
             for j in range(shape[2]):
-                est = richardson.extrapolate(spacings, ds[name].values[:, i, j])
-                limit[q, i, j], error[q, i, j], order[q, i, j], flag[q, i, j] = est.limit, est.error, est.order, est.flag
+                est = richardson.extrapolate(spacings, values[:, i, j])
+                limit[q, i, j], order[q, i, j], flag[q, i, j] = est.limit, est.order, est.flag
+                error[q, i, j] = math.hypot(est.error, spread[i, j]) if np.isfinite(spread[i, j]) else est.error
     method = (f"Richardson extrapolation of the three finest rungs, f = f0 + C dx^p; error: the grid convergence "
               f"index F_s |f_fine - f_next| / (r^p - 1), F_s = {richardson.SAFETY_FACTOR} (Roache 1998); NaN "
               f"where the flag is not asymptotic (or two_rungs_assumed_order: p = {richardson.ASSUMED_ORDER:g}, "
               f"F_s = {richardson.SAFETY_FACTOR_TWO_RUNGS:g})")
+    if in_ensemble:
+        method += ("; of the rungs' ensemble means, the error combined in quadrature with the finest rung's "
+                   "ensemble standard deviation")
     dims = ("aspect_ratio", "e0")
-    for q, what, long in ((0, "runout", "normalized runout (d - di)/di"), (1, "height", "normalized deposit height h/di")):
-        ds[f"{what}_limit"] = (dims, limit[q], {"units": "1", "long_name": f"final {long} extrapolated to zero spacing",
+    for q, what in enumerate(quantities):
+        long = ds[f"{what}_final"].attrs.get("long_name", what)
+        ds[f"{what}_limit"] = (dims, limit[q], {"units": "1", "long_name": f"{long} extrapolated to zero spacing",
                                                  "comment": method})
         ds[f"{what}_error"] = (dims, error[q], {"units": "1", "long_name": f"error bar of {what}_limit (the finest "
                                                  f"rung's estimated discretisation error)", "comment": method})
-    ds["quantity"] = ("quantity", np.array(["runout", "height"]), {"long_name": "extrapolated quantity"})
+    ds["quantity"] = ("quantity", np.array(quantities), {"long_name": "extrapolated quantity"})
     ds["convergence_order"] = (("quantity",) + dims, order, {"units": "1", "long_name": "observed order of "
-                               "convergence p of the final runout and height over the ladder's three finest rungs"})
+                               "convergence p of each final quantity over the ladder's three finest rungs"})
     ds["convergence_flag"] = (("quantity",) + dims, flag, {"long_name": "whether the ladder is in the asymptotic "
                               "range (0: the limit and error are meaningful)", **FLAG_ATTRS})
     return ds
 
 
 def finest(ds: xr.Dataset) -> xr.Dataset:
-    """A ladder study's finest rung (the dataset itself without a spacing dimension)."""
-    return ds.sel(spacing=float(ds.spacing.min())) if "spacing" in ds.dims else ds
+    """A ladder study's finest rung (the dataset itself without a spacing dimension), and of an
+    ensemble the members' means (sphsand.ensemble.reduce_members)."""
+    ds = ds.sel(spacing=float(ds.spacing.min())) if "spacing" in ds.dims else ds
+    return ensemble.reduce_members(ds)
 
 
 def failures(ds: xr.Dataset) -> list[str]:
@@ -566,11 +613,15 @@ def failures(ds: xr.Dataset) -> list[str]:
     lines = []
     axis = "variant" if "variant" in ds.dims else "spacing" if "spacing" in ds.dims else None
     variants = list(ds[axis].values) if axis else [None]
+    member_ids = list(ds["member"].values) if "member" in ds.dims else [None]
     for v in variants:
         for a in ds.aspect_ratio.values:
             for e0 in ds.e0.values:
-                p = ds.sel(aspect_ratio=a, e0=e0, **({axis: v} if v is not None else {}))
-                if str(p.stop_reason.values) in ("failed", "missing"):
-                    where = f"a = {a:g}, e0 = {e0:g}" + (f", {axis} {v}" if v is not None else "")
-                    lines.append(f"{where}: {p.stop_reason.values} {p.error.values}")
+                for k in member_ids:
+                    p = ds.sel(aspect_ratio=a, e0=e0, **({axis: v} if v is not None else {}),
+                               **({"member": k} if k is not None else {}))
+                    if str(p.stop_reason.values) in ("failed", "missing"):
+                        where = (f"a = {a:g}, e0 = {e0:g}" + (f", {axis} {v}" if v is not None else "")
+                                 + (f", member {k}" if k is not None else ""))
+                        lines.append(f"{where}: {p.stop_reason.values} {p.error.values}")
     return lines
