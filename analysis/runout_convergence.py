@@ -1,93 +1,136 @@
 """Which runout measure converges: one table per measure from a ladder study with a round-off
-ensemble (studies/runout_convergence.yaml), and each measure checked against the targets of a
-primary runout (docs/validation.md, *The runout: which measure converges*).
+ensemble (studies/runout_convergence.yaml), each checked against the targets of a primary
+runout (docs/validation.md, *The runout: which measure converges*).
 
     make study STUDY=runout_convergence
-    python -m analysis.runout_convergence results/runout_convergence/collapse.nc [--markdown FILE]
+    python -m analysis.runout_convergence studies/runout_convergence.yaml [--thickness 0.01 0.015 0.02] \\
+        [--markdown FILE]
 
-Per rung and aspect ratio: the ensemble mean, its standard deviation and range over the members
-that ran, and their count; per aspect ratio the ladder's limit at zero spacing with its error
-bar (the ensemble spread folded in), the observed order and the flag. The targets, each per
-aspect ratio: the spread at the finest rung at most 2 % of the mean, the change of the mean
-between the two finest rungs at most 3 %, the ladder flagged asymptotic with an error bar of at
-most 3 % of the limit, and the 5 mm mean within 5 % of the limit.
+Every measure is taken from each record's final snapshot (sphsand.fronts), the thickness and
+extrapolated fronts at every h_c given, so that h_c can be chosen by measurement; a record that
+did not come to rest is left out. Per rung and aspect ratio: the ensemble mean, its standard
+deviation (ddof = 1) and range, and the count of members; per aspect ratio the ladder's limit at
+zero spacing from the rungs' means (sphsand.richardson) with its error bar, the finest rung's
+standard deviation folded in as collapse.nc does, the observed order and the flag. The targets,
+per aspect ratio: the spread at the finest rung at most 2 % of its mean, the change of the mean
+between the two finest rungs at most 3 %, the ladder asymptotic with an error bar of at most
+3 % of the limit, and the 5 mm mean within 5 % of the limit.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import math
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
-from sphsand import probes
-from sphsand.richardson import FLAGS
+from sphsand import fronts, io, richardson
+from sphsand.resolve import resolve
+from sphsand.study import grid_points, load_study, point_paths, point_record
 
-MEASURES = ("runout", "height", *probes.RUNOUT_MEASURES)
-TARGETS = {"spread_at_finest": 0.02, "change_between_finest": 0.03, "error_bar": 0.03, "at_5mm_from_limit": 0.05}
+TARGETS = {"spread": 0.02, "last_change": 0.03, "error_bar": 0.03, "at_5mm": 0.05}
 
 
-def targets(ds: xr.Dataset, measure: str, i: int, j: int = 0) -> dict:
-    """The target figures of one measure at aspect ratio index i (relative, NaN where not known)."""
-    mean = ds[f"{measure}_final_mean"].values[:, i, j]
-    std = ds[f"{measure}_final_std"].values[:, i, j]
-    limit = float(ds[f"{measure}_limit"].values[i, j])
-    error = float(ds[f"{measure}_error"].values[i, j])
-    flag = int(ds.convergence_flag.sel(quantity=measure).values[i, j])
-    spacings = ds.spacing.values
-    at5 = np.flatnonzero(np.isclose(spacings, 0.005))
-    out = {"spread_at_finest": std[-1] / abs(mean[-1]),
-           "change_between_finest": abs(mean[-1] - mean[-2]) / abs(mean[-1]),
-           "error_bar": error / abs(limit) if flag == 0 else np.nan,
-           "at_5mm_from_limit": abs(mean[at5[0]] - limit) / abs(limit) if at5.size and flag == 0 else np.nan}
-    out["met"] = all(np.isfinite(v) and v <= TARGETS[k] for k, v in out.items())
+def measures(ds, thicknesses) -> dict:
+    """{measure: (d - di)/di} of a record's final snapshot (and h/di as `height`)."""
+    scene = resolve(json.loads(ds.attrs["scene"]))
+    geo, dx = scene.extras["geometry"], float(scene.config["spacing"])
+    x = ds.position.isel(snapshot=-1).values
+    along, up = geo["sign"] * x[:, geo["axis"]] - geo["back_x"], x[:, -1] - geo["base_z"]
+    mass = np.ones(len(x))
+
+    def norm(d):
+        return (d - geo["di"]) / geo["di"]
+
+    out = {"height": float(ds.height_final),
+           "connected": norm(fronts.connected_extent(along, 0.0, dx, fronts.GAP)),
+           "connected_wide": norm(fronts.connected_extent(along, 0.0, dx, fronts.WIDE_GAP)),
+           "q99": norm(fronts.mass_quantile_front(along, mass, dx, 0.01)),
+           "q995": norm(fronts.mass_quantile_front(along, mass, dx, 0.005))}
+    for h_c in thicknesses:
+        out[f"thickness_{h_c * 1000:g}mm"] = norm(fronts.thickness_front(along, up, dx, h_c))
+        out[f"extrapolated_{h_c * 1000:g}mm"] = norm(fronts.extrapolated_front(along, up, dx, h_c))
     return out
 
 
-def tables(ds: xr.Dataset) -> str:
+def collect(study: dict, results: Path, thicknesses) -> dict:
+    """{(a, spacing): [measures of each member at rest]}"""
+    rungs = {v["name"]: float(v["spacing"]) for v in study["variants"] if "spacing" in v}
+    runs: dict = {}
+    for label, (a, e0, variant) in grid_points(study).items():
+        path = Path(point_paths(results, label)["record"])
+        if not path.is_file():
+            continue
+        ds = point_record(io.open_record(path))
+        if ds.attrs.get("stop_reason") != "rest":
+            continue
+        runs.setdefault((a, rungs[variant]), []).append(measures(ds, thicknesses))
+    return runs
+
+
+def summary(runs: dict, a: float, spacings, name: str) -> dict:
+    rows = []
+    for dx in spacings:
+        values = np.array([m[name] for m in runs.get((a, dx), [])])
+        rows.append({"spacing": dx, "n": values.size, "mean": values.mean() if values.size else math.nan,
+                     "std": values.std(ddof=1) if values.size > 1 else math.nan,
+                     "min": values.min() if values.size else math.nan, "max": values.max() if values.size else math.nan})
+    means = np.array([r["mean"] for r in rows])
+    est = richardson.extrapolate(np.array(spacings), means)
+    spread = rows[-1]["std"]
+    error = math.hypot(est.error, spread) if np.isfinite(spread) else est.error
+    targets = {"spread": spread / abs(rows[-1]["mean"]),
+               "last_change": abs(rows[-1]["mean"] - rows[-2]["mean"]) / abs(rows[-1]["mean"]),
+               "error_bar": error / abs(est.limit) if est.flag == 0 else math.nan,
+               "at_5mm": next((abs(r["mean"] - est.limit) / abs(est.limit) for r in rows
+                               if math.isclose(r["spacing"], 0.005)), math.nan) if est.flag == 0 else math.nan}
+    met = all(np.isfinite(v) and v <= TARGETS[k] for k, v in targets.items())
+    return {"rows": rows, "limit": est.limit, "error": error, "order": est.order, "flag": richardson.FLAGS[est.flag],
+            "targets": targets, "met": met}
+
+
+def tables(runs: dict) -> str:
+    a_vals = sorted({a for a, _ in runs})
+    spacings = sorted({dx for _, dx in runs}, reverse=True)
+    names = list(next(iter(runs.values()))[0])
     lines = []
-    a_vals = ds.aspect_ratio.values
-    for measure in [m for m in MEASURES if f"{m}_final_mean" in ds]:
-        long_name = ds[f"{measure}_final"].attrs.get("long_name", measure)
-        lines += [f"### `{measure}`: {long_name}", "",
-                  "| spacing (mm) | " + " | ".join(f"a = {a:g}: mean ± std (min-max, n)" for a in a_vals) + " |",
+    for name in names:
+        lines += [f"**`{name}`**", "",
+                  "| spacing (mm) | " + " | ".join(f"a = {a:g}: mean ± std (range, n)" for a in a_vals) + " |",
                   "|---|" + "---|" * len(a_vals)]
-        for k, dx in enumerate(ds.spacing.values):
+        s = {a: summary(runs, a, spacings, name) for a in a_vals}
+        for k, dx in enumerate(spacings):
             cells = []
-            for i in range(len(a_vals)):
-                n = int(ds.members_used.values[k, i, 0])
-                mean, std = ds[f"{measure}_final_mean"].values[k, i, 0], ds[f"{measure}_final_std"].values[k, i, 0]
-                lo, hi = ds[f"{measure}_final_min"].values[k, i, 0], ds[f"{measure}_final_max"].values[k, i, 0]
-                cells.append("not run" if n == 0 else f"{mean:.3f}" if n == 1 else
-                             f"{mean:.3f} ± {std:.3f} ({lo:.3f}-{hi:.3f}, {n})")
+            for a in a_vals:
+                r = s[a]["rows"][k]
+                cells.append("-" if r["n"] == 0 else f"{r['mean']:.3f}" if r["n"] == 1 else
+                             f"{r['mean']:.3f} ± {r['std']:.3f} ({r['min']:.3f}-{r['max']:.3f}, {r['n']})")
             lines.append(f"| {dx * 1000:g} | " + " | ".join(cells) + " |")
-        limit_cells, target_cells = [], []
-        for i in range(len(a_vals)):
-            flag = int(ds.convergence_flag.sel(quantity=measure).values[i, 0])
-            limit, error = ds[f"{measure}_limit"].values[i, 0], ds[f"{measure}_error"].values[i, 0]
-            order = ds.convergence_order.sel(quantity=measure).values[i, 0]
-            limit_cells.append(f"{limit:.3f} ± {error:.3f} (p = {order:.2f}, {FLAGS[flag]})" if np.isfinite(limit)
-                               else f"none (p = {order:.2f}, {FLAGS[flag]})")
-            t = targets(ds, measure, i)
-            target_cells.append(", ".join(f"{k.replace('_', ' ')} {100 * v:.1f} %" if np.isfinite(v) else
-                                          f"{k.replace('_', ' ')} -" for k, v in t.items() if k != "met")
-                                + (": **met**" if t["met"] else ": not met"))
-        lines.append("| limit | " + " | ".join(limit_cells) + " |")
-        lines.append("| targets | " + " | ".join(target_cells) + " |")
+        lines.append("| limit | " + " | ".join(
+            (f"{s[a]['limit']:.3f} ± {s[a]['error']:.3f} (p = {s[a]['order']:.2f})" if np.isfinite(s[a]["limit"])
+             else f"none ({s[a]['flag']})") for a in a_vals) + " |")
+        lines.append("| targets | " + " | ".join(
+            ", ".join(f"{k} {100 * v:.1f} %" if np.isfinite(v) else f"{k} -" for k, v in s[a]["targets"].items())
+            + (": **met**" if s[a]["met"] else "") for a in a_vals) + " |")
         lines.append("")
     return "\n".join(lines)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("collapse", help="collapse.nc of a ladder study with an ensemble")
+    ap.add_argument("study", help="the study's YAML (a ladder with an ensemble)")
+    ap.add_argument("--results", help="its results folder (default results/<name>)")
+    ap.add_argument("--thickness", type=float, nargs="+", default=[0.01], help="h_c of the thickness fronts (m)")
     ap.add_argument("--markdown", help="also write the tables to this file")
     args = ap.parse_args(argv)
-    with xr.open_dataset(args.collapse) as ds:
-        if "member" not in ds.dims or "spacing" not in ds.dims:
-            raise SystemExit(f"{args.collapse}: not a ladder study with an ensemble (no spacing and member dimensions)")
-        text = tables(ds.load())
+    study = load_study(args.study)
+    results = Path(args.results or f"results/{study['name']}")
+    runs = collect(study, results, args.thickness)
+    if not runs:
+        raise SystemExit(f"{results}: no record at rest")
+    text = tables(runs)
     print(text)
     if args.markdown:
         Path(args.markdown).write_text(text + "\n")

@@ -98,12 +98,12 @@ def test_combined_dataset_structure(tiny_result):
         # a single-spacing study says how far its numbers are from converged (sphsand.accuracy)
         from sphsand.accuracy import expected_error
 
-        for a in (0.5, 1.0):
+        for a in (0.5, 1.0):  # of the measure the table was built from
             want = expected_error(a, 0.1 / 0.0125)["runout"]
-            np.testing.assert_allclose(ds.runout_expected_error.sel(aspect_ratio=a).values, want)
-        assert "estimate" in ds.runout_expected_error.attrs["long_name"]
+            np.testing.assert_allclose(ds.runout_connected_expected_error.sel(aspect_ratio=a).values, want)
+        assert "estimate" in ds.runout_connected_expected_error.attrs["long_name"]
     table = (tiny_result / "lube_deviation.csv").read_text().splitlines()
-    assert "runout_expected_error" in table[0] and "runout_converged_estimate" in table[0]
+    assert "runout_connected_expected_error" in table[0] and "runout_connected_converged_estimate" in table[0]
 
 
 def test_a_job_logs_its_progress(tiny_result):

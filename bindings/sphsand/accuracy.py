@@ -24,11 +24,19 @@ import numpy as np
 from .config import yaml_load
 
 
+def quantities() -> tuple[str, str]:
+    """The finals the table's two columns are of: the runout measure it was built from (the
+    table's `measure`; the connected front) and the height. A record names its expected errors
+    after them: `<measure>_expected_error`, `height_expected_error`."""
+    return str(table().get("measure", "runout_connected")), "height"
+
+
 @functools.cache
 def table() -> dict:
     """{"basis": str, "columns": {a: {"particles_across": [...], "runout": [...], "height": [...]}}}"""
     text = resources.files("sphsand").joinpath("data/expected_error.yaml").read_text()
     data = yaml_load(text)
+    data.setdefault("measure", "runout_connected")
     data["columns"] = {float(a): {k: np.asarray(v, dtype=float) for k, v in col.items() if k != "reference"}
                        for a, col in data["columns"].items()}
     return data
@@ -117,16 +125,16 @@ def build_table(finals: dict, base_length: float = 0.1) -> dict:
     return {"columns": columns}
 
 
-def finals_of_study(ds) -> dict:
+def finals_of_study(ds, measure: str = "runout_connected") -> dict:
     """{a: {spacing: (runout, height)}} from a convergence study's collapse.nc: its
-    spacing-only variants at e0 = 0.95 that came to rest."""
+    spacing-only variants at e0 = 0.95 that came to rest, the runout of `measure`."""
     out: dict = {}
     for v in ds.variant.values:
         for a in ds.aspect_ratio.values:
             p = ds.sel(variant=v, aspect_ratio=a, e0=0.95)
             name = str(v)
             if str(p.stop_reason.values) == "rest" and name.startswith("dx") and name[2:].replace(".", "").isdigit():
-                out.setdefault(float(a), {})[float(p.spacing)] = (float(p.runout_final), float(p.height_final))
+                out.setdefault(float(a), {})[float(p.spacing)] = (float(p[f"{measure}_final"]), float(p.height_final))
     return out
 
 
@@ -137,7 +145,7 @@ def write_table(data: dict, path, source: str) -> None:
               "# the base, di/dx), signed (value - reference) / reference, from the convergence study of\n"
               "# sphsand: the column template, e0 = 0.95, default numerics, the paper's fixed base.\n"
               f"# Written by sphsand.accuracy from {source}; docs/validation.md shows it as a table.\n")
-    body = {"basis": data["basis"], "columns": data["columns"]}
+    body = {"measure": data.get("measure", "runout_connected"), "basis": data["basis"], "columns": data["columns"]}
     with open(path, "w") as f:
         f.write(header + yaml.safe_dump(body, sort_keys=False, default_flow_style=None, width=100))
 
@@ -153,8 +161,8 @@ def main(argv=None) -> int:
     ap.add_argument("collapse")
     args = ap.parse_args(argv)
     with xr.open_dataset(args.collapse) as ds:
-        data = build_table(finals_of_study(ds))
-    data["basis"] = basis(data)
+        data = build_table(finals_of_study(ds, quantities()[0]))
+    data["basis"], data["measure"] = basis(data), quantities()[0]
     target = resources.files("sphsand").joinpath("data/expected_error.yaml")
     write_table(data, str(target), args.collapse)
     print(f"wrote {target}")

@@ -10,7 +10,7 @@ import json
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import io
+from . import accuracy, io
 from .lube import lube_height, lube_runout
 from .plotting import free_surface
 from .probes import failure_line
@@ -45,11 +45,11 @@ def fig11(paths, out):
                                  yerr=full[f"{what}_error"].sel(e0=e0).values[ok], fmt="s", mfc="none",
                                  color=line.get_color(), capsize=3,
                                  label=f"e0 = {e0:g}, limit dx -> 0" if k == 0 else None)
-        elif "runout_expected_error" in ds:  # one spacing: the converged values the convergence study implies
-            for k, what in enumerate(("runout", "height")):
+        elif f"{accuracy.quantities()[0]}_expected_error" in ds:  # one spacing: the converged values implied
+            for k, what in enumerate(accuracy.quantities()):  # (the runout of the measure the table is of)
                 estimate = p[f"{what}_final"] / (1.0 + p[f"{what}_expected_error"])
                 axes[k].plot(ds.aspect_ratio, estimate, "s:", mfc="none", color=line.get_color(),
-                             label=f"e0 = {e0:g}, converged (estimate)" if k == 0 else None)
+                             label=f"e0 = {e0:g}, {what} converged (estimate)" if k == 0 else None)
     axes[0].plot(a_fine, [lube_runout(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[1].plot(a_fine, [lube_height(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[0].set(xlabel="aspect ratio a", ylabel="(d - di)/di", title="(a) final runout")

@@ -43,6 +43,7 @@ def deviation_table(full) -> pd.DataFrame:
     at its spacing from the project's convergence study (sphsand.accuracy) and the converged
     value it implies, both estimates. Every runout measure is given beside the primary one; in
     an ensemble the values are the members' means, with their standard deviations."""
+    from . import accuracy
     from .probes import RUNOUT_MEASURES
     from .study import finest
 
@@ -70,11 +71,11 @@ def deviation_table(full) -> pd.DataFrame:
                 if f"{name}_final" in p:
                     extra[name] = float(p[f"{name}_final"])
                     extra[f"{name}_deviation"] = float(p[f"{name}_final"]) / lube_runout(float(a)) - 1.0
-            for what in ("runout", "height"):
+            for what in accuracy.quantities():  # the measure the expected error is of, and the height
                 if f"{what}_expected_error" in p and "runout_limit" not in full:
                     expected = float(p[f"{what}_expected_error"])
                     extra[f"{what}_expected_error"] = expected  # signed: (value - converged) / converged
-                    extra[f"{what}_converged_estimate"] = (r if what == "runout" else h) / (1.0 + expected)
+                    extra[f"{what}_converged_estimate"] = float(p[f"{what}_final"]) / (1.0 + expected)
             rows.append({
                 "aspect_ratio": float(a), "e0": float(e0),
                 "runout": r, "runout_lube": lube_runout(float(a)),

@@ -70,9 +70,9 @@ def build(outcome) -> xr.Dataset:
     ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
     expected = accuracy.for_scene(scene)
     if expected is not None and "runout_final" in ds:
-        for name in ("runout", "height"):
-            ds[f"{name}_expected_error"] = ((), expected[name], {
-                "units": "1", "long_name": f"expected relative error of {name}_final at this spacing (an estimate)",
+        for name, quantity in zip(("runout", "height"), accuracy.quantities()):
+            ds[f"{quantity}_expected_error"] = ((), expected[name], {
+                "units": "1", "long_name": f"expected relative error of {quantity}_final at this spacing (an estimate)",
                 "comment": f"from the convergence study of sphsand (docs/validation.md), {expected['basis']}; "
                            + ("outside the study's range: its nearest edge" if expected["outside"] else "interpolated")})
     if outcome.snapshots:

@@ -20,7 +20,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, checkpoint, ensemble, io, probes, record, richardson, runner
+from . import _core, __version__, accuracy, checkpoint, ensemble, io, probes, record, richardson, runner
 from .config import ConfigError, fill_defaults, model_schemas, read_yaml, validate
 from .materials import parameter_names
 from .resolve import resolve
@@ -455,7 +455,8 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     shape = (len(v_vals), len(a_vals), len(e_vals))
     series = {k: np.full(shape + (t.size,), np.nan) for k in COMBINED_SERIES}
     final_names = [f"{name}_final" for name in record.FINAL_SERIES]
-    finals = {k: np.full(shape, np.nan) for k in (*final_names, "runout_expected_error", "height_expected_error")}
+    expected_names = [f"{q}_expected_error" for q in accuracy.quantities()]
+    finals = {k: np.full(shape, np.nan) for k in (*final_names, *expected_names)}
     meta_f = {k: np.full(shape, np.nan) for k in ("spacing", "wall_time", "tc")}
     meta_i = {k: np.zeros(shape, np.int32) for k in ("particles", "steps", "threads", "failed", "dimension")}
     reason = np.full(shape, "missing", dtype=object)
@@ -477,7 +478,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         if not failed:
             for name, value in _final_measures(ds, run).items():
                 finals[name][key] = value
-            for name in ("runout_expected_error", "height_expected_error"):
+            for name in expected_names:
                 if name in run:
                     finals[name][key] = float(run[name])
         scene = json.loads(ds.attrs["scene"])
@@ -512,7 +513,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         if name in ("runout_final", "height_final") or np.isfinite(finals[name]).any():
             out_ds[name] = (dims2, finals[name], {"units": "1", "long_name": f"final {record.SERIES_META[name[:-6]][1]}"})
     out_ds["runout_final"].attrs["comment"] = f"the primary measure: {probes.PRIMARY_RUNOUT}_final"
-    for what in ("runout", "height"):
+    for what in accuracy.quantities():
         if np.isfinite(finals[f"{what}_expected_error"]).any():
             out_ds[f"{what}_expected_error"] = (dims2, finals[f"{what}_expected_error"], {
                 "units": "1", "long_name": f"expected relative error of {what}_final at its spacing (an estimate)",
