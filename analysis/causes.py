@@ -33,7 +33,8 @@ def run_variant(spec: dict, a: float, e0: float, variant: str) -> dict:
     released = float(ds.potential_energy.values[0] - ds.potential_energy.values[-1])
     return {
         "aspect_ratio": a, "e0": e0, "variant": variant, "stop_reason": out.stop_reason,
-        "runout": float(ds.runout_final), "height": float(ds.height_final),
+        "runout": float(ds.runout_final), "runout_connected": float(ds.runout_connected_final),
+        "height": float(ds.height_final),
         **{f"runout_gap{g:g}": probe.connected_runout(positions, g) for g in GAPS},
         **{f"share_{k}": float(ds[f"work_{k}"].values[-1]) / released for k in ("stress", "viscous", "friction")},
         "steps": int(out.sim.steps), "wall_time_s": time.perf_counter() - t0, "engine": _core.git_revision,

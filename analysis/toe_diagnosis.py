@@ -4,7 +4,8 @@ with them (docs/validation.md, *The toe*).
     python -m analysis.toe_diagnosis results/runout_convergence/runs/a1.5_e0.95_dx*_m0.nc [--thickness 0.01]
 
 Per record, from its final snapshot: the toe (the particles beyond the thickness front at h_c,
-sphsand.fronts.thickness_front) as a share of the material and its length in spacings; in the
+sphsand.fronts.thickness_front) as a share of the material, and its length to the connected
+front in millimetres and in spacings; in the
 toe, the share whose mean effective stress p' lies below SIMSAND's stiffness floor p_min, the
 share at the apex of the tension cut-off (p' and q both zero to 1 mPa: no stress at all), the
 share whose kernel support (radius 2h) is cut by both the base and the free surface, and the
@@ -54,8 +55,9 @@ def diagnose(ds, thickness: float) -> dict:
                 "support_cut_twice": float(np.mean(cut_twice[mask])), "median_p": float(np.median(p[mask]))}
 
     toe = along > front
-    reach = float(along.max() + 0.5 * dx)
-    return {"spacing_mm": dx * 1000, "p_min": p_min, "front_m": front, "toe_length_spacings": (reach - front) / dx,
+    tip = fronts.connected_extent(along, 0.0, dx, fronts.GAP)  # the toe ends at the connected front
+    return {"spacing_mm": dx * 1000, "p_min": p_min, "front_m": front, "toe_length_mm": 1000 * (tip - front),
+            "toe_length_spacings": (tip - front) / dx,
             "toe_share": float(toe.mean()),
             **{f"toe_{k}": v for k, v in shares(toe).items()},
             **{f"all_{k}": v for k, v in shares(np.ones_like(toe)).items()}}

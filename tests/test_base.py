@@ -69,8 +69,9 @@ def test_fixed_base_runs_shorter_and_stands_steeper_than_a_coulomb_base(bases):
 
 
 # recorded with the Coulomb law at the plane for the plates (a = 1.5, 10 mm, e0 = 0.95, 1 thread
-# or 2: the result does not depend on the thread count)
-PINNED_RUNOUT, PINNED_HEIGHT = 1.7479, 1.1147
+# or 2: the result does not depend on the thread count): the connected front, the front with 1 %
+# of the mass beyond it (the record's runout) and the height
+PINNED_CONNECTED, PINNED_RUNOUT, PINNED_HEIGHT = 1.7479, 1.5540, 1.1147
 
 
 def test_regression_pin_of_a_ci_sized_column(bases):
@@ -79,6 +80,7 @@ def test_regression_pin_of_a_ci_sized_column(bases):
     gives the same runout to 12 digits), so a pure refactor stays far inside the band."""
     _, ds = bases["fixed"]
     print(f"\npinned column: runout {float(ds.runout_final):.5f}, height {float(ds.height_final):.5f}")
+    assert float(ds.runout_connected_final) == pytest.approx(PINNED_CONNECTED, rel=0.01)
     assert float(ds.runout_final) == pytest.approx(PINNED_RUNOUT, rel=0.01)
     assert float(ds.height_final) == pytest.approx(PINNED_HEIGHT, rel=0.01)
 

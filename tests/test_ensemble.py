@@ -133,3 +133,28 @@ def test_an_ensemble_study_runs_end_to_end_and_judges_its_orders(tmp_path):
     assert row.significance in ("holds", "reversed", "not resolved") and row.pairs.endswith(("holds", "reversed", "resolved"))
     for figure in ("fig11_final_runout_height.png", "fig12_final_deposits.png", "fig13_14_time_series.png"):
         assert (results / "figures" / figure).stat().st_size > 0
+
+
+def test_an_ensemble_of_one_is_refused_with_its_key():
+    from sphsand.config import ConfigError
+
+    with pytest.raises(ConfigError, match="ensemble"):
+        load_study({**TINY, "resolution": {"ensemble": 1}})
+    with pytest.raises(ConfigError, match="order_seed"):
+        from sphsand import resolve
+
+        resolve({**SHORT, "column": {"aspect_ratio": 1.0}, "numerics": {"order_seed": -1}})
+
+
+def test_members_are_scheduled_member_by_member():
+    """Member 0 of every point and rung first (coarse rungs first within a member), so that a
+    study stopped half-way has whole members."""
+    from sphsand.study import job_priorities
+
+    study = load_study(ROOT / "studies/runout_convergence.yaml")
+    priority = job_priorities(study)
+    order = sorted(priority, key=lambda p: -priority[p])
+    members = [int(label.rsplit("_m", 1)[1]) for label in order]
+    assert members == sorted(members)
+    first = order[:len(order) // 4]
+    assert [label.split("_")[2] for label in first[:3]] == ["dx10mm"] * 3 and first[-1].endswith("dx2mm_m0")

@@ -26,6 +26,6 @@ def test_causes_writes_both_fronts_and_the_energy_shares(tmp_path):
     load("causes").main(["--study", str(ROOT / "studies/convergence.yaml"), "--aspect-ratio", "0.5",
                          "--variants", "dx10", "--out", str(out)])
     (run,) = json.loads(out.read_text())["runs"]
-    assert run["stop_reason"] == "rest" and run["runout_gap3"] == run["runout"]
-    assert run["runout"] <= run["runout_gap6"] <= run["runout_gap12"]
+    assert run["stop_reason"] == "rest" and run["runout_gap3"] == run["runout_connected"]
+    assert run["runout_connected"] <= run["runout_gap6"] <= run["runout_gap12"]
     assert 0 < run["share_viscous"] < 1 and 0 < run["share_stress"] < 1

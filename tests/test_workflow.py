@@ -84,8 +84,10 @@ def test_combined_dataset_structure(tiny_result):
             assert ds[name].dims == ("aspect_ratio", "e0"), name
         assert ds.runout_lube.dims == ("aspect_ratio",) and np.allclose(ds.runout_lube, [0.6, 1.2])
         assert np.allclose(ds.height_lube, [0.5, 1.0])
-        # at the release only the geostatic settlement has moved the particles (micrometres)
-        assert np.all(np.abs(ds.runout.isel(t=0)) < 1e-3) and np.all(np.isfinite(ds.runout_final))
+        # at the release only the geostatic settlement has moved the particles (micrometres): the
+        # connected front is at di, the front with 1 % of the mass beyond it (the runout) at 0.99 di
+        assert np.all(np.abs(ds.runout_connected.isel(t=0)) < 1e-3) and np.all(np.isfinite(ds.runout_final))
+        assert np.all(np.abs(ds.runout.isel(t=0) + 0.01) < 1e-3)
         # every runout measure, final and in time; the connected front by a wider gap reaches at least as far
         for name in ("runout_connected", "runout_connected_wide", "runout_thickness", "runout_q99", "runout_q995",
                      "runout_extrapolated"):

@@ -5,7 +5,7 @@ measures*), each recorded as a normalised runout (d - di)/di; `runout` and `fron
 the primary measure, PRIMARY_RUNOUT. The deposit height h is the connected extent upwards from
 the base: the last height before the first gap wider than 3 dx with no particle in it, plus
 dx/2 (a particle in flight is beyond a gap). At t = 0 a lattice-filled column gives d = di by
-every measure but the mass quantiles, and h = hi.
+every measure but the mass quantiles (d = (1 - q) di: a runout of -q), and h = hi.
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ def failure_line(initial: np.ndarray, eps_d: np.ndarray, spacing: float, thresho
 GAP, WIDE_GAP, connected_extent = fronts.GAP, fronts.WIDE_GAP, fronts.connected_extent
 
 #: the deposit thickness h_c of the thickness and extrapolated fronts when output.front_thickness is not given (m)
-FRONT_THICKNESS = 0.01
+FRONT_THICKNESS = 0.015
 
 #: {record name: long name} of the runout measures, each (d - di)/di of its front d
 RUNOUT_MEASURES = {
@@ -48,8 +48,9 @@ RUNOUT_MEASURES = {
     "runout_q995": "normalized runout of the front with 0.5 % of the mass beyond it",
     "runout_extrapolated": "normalized runout of the free surface between h_c and 2 h_c extrapolated to zero thickness",
 }
-#: the measure recorded as `runout` (and `front`): chosen by its convergence (docs/outputs.md)
-PRIMARY_RUNOUT = "runout_connected"
+#: the measure recorded as `runout` (and `front`): the one that converges in the spacing and holds
+#: against round-off (docs/validation.md, *The runout: which measure converges*)
+PRIMARY_RUNOUT = "runout_q99"
 
 
 class BaseProbe:
