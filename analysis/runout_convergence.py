@@ -78,15 +78,16 @@ def summary(runs: dict, a: float, spacings, name: str) -> dict:
                      "std": values.std(ddof=1) if values.size > 1 else math.nan,
                      "min": values.min() if values.size else math.nan, "max": values.max() if values.size else math.nan})
     means = np.array([r["mean"] for r in rows])
-    est = richardson.extrapolate(np.array(spacings), means)
+    errors = np.array([r["std"] / math.sqrt(r["n"]) if r["n"] > 1 else math.nan for r in rows])
+    est = richardson.extrapolate(np.array(spacings), means, errors)
     spread = rows[-1]["std"]
     error = math.hypot(est.error, spread) if np.isfinite(spread) else est.error
     targets = {"spread": spread / abs(rows[-1]["mean"]),
                "last_change": abs(rows[-1]["mean"] - rows[-2]["mean"]) / abs(rows[-1]["mean"]),
-               "error_bar": error / abs(est.limit) if est.flag == 0 else math.nan,
+               "error_bar": error / abs(est.limit) if est.flag in (0, 6) else math.nan,
                "at_5mm": next((abs(r["mean"] - est.limit) / abs(est.limit) for r in rows
-                               if math.isclose(r["spacing"], 0.005)), math.nan) if est.flag == 0 else math.nan}
-    met = all(np.isfinite(v) and v <= TARGETS[k] for k, v in targets.items())
+                               if math.isclose(r["spacing"], 0.005)), math.nan) if est.flag in (0, 6) else math.nan}
+    met = all(np.isfinite(v) and v <= TARGETS[k] for k, v in targets.items()) and est.flag == 0
     return {"rows": rows, "limit": est.limit, "error": error, "order": est.order, "flag": richardson.FLAGS[est.flag],
             "targets": targets, "met": met}
 
@@ -109,8 +110,8 @@ def tables(runs: dict) -> str:
                              f"{r['mean']:.3f} ± {r['std']:.3f} ({r['min']:.3f}-{r['max']:.3f}, {r['n']})")
             lines.append(f"| {dx * 1000:g} | " + " | ".join(cells) + " |")
         lines.append("| limit | " + " | ".join(
-            (f"{s[a]['limit']:.3f} ± {s[a]['error']:.3f} (p = {s[a]['order']:.2f})" if np.isfinite(s[a]["limit"])
-             else f"none ({s[a]['flag']})") for a in a_vals) + " |")
+            (f"{s[a]['limit']:.3f} ± {s[a]['error']:.3f} (p = {s[a]['order']:.2f}, {s[a]['flag']})"
+             if np.isfinite(s[a]["limit"]) else f"none ({s[a]['flag']})") for a in a_vals) + " |")
         lines.append("| targets | " + " | ".join(
             ", ".join(f"{k} {100 * v:.1f} %" if np.isfinite(v) else f"{k} -" for k, v in s[a]["targets"].items())
             + (": **met**" if s[a]["met"] else "") for a in a_vals) + " |")

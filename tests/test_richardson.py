@@ -3,6 +3,7 @@ f(dx) = f0 + C dx^p, and flagged where the ladder is not in the asymptotic range
 ladder through the workflow gives collapse.nc its spacing dimension and the estimates."""
 
 import json
+import math
 import shutil
 import subprocess
 import sys
@@ -148,3 +149,18 @@ def test_expected_error_table_interpolates_and_marks_its_edges():
     assert accuracy.for_scene(resolve(column))["runout"] == pytest.approx(accuracy.expected_error(1.5, 8)["runout"])
     assert accuracy.for_scene(resolve({**column, "column": {"aspect_ratio": 1.5, "base": {"condition": "coulomb"}}})) is None
     assert accuracy.for_scene(resolve({**column, "numerics": {"viscosity_alpha": 0.2}})) is None
+
+
+def test_rungs_within_their_ensemble_spread_converge_to_the_finest_mean():
+    """Means that differ by less than twice the standard error of their difference tell no order
+    apart: the limit is the finest mean, the error the larger of the last change and that noise."""
+    from sphsand.richardson import extrapolate
+
+    est = extrapolate([0.004, 0.0025, 0.002], [1.868, 1.867, 1.830], [0.010, 0.015, 0.027])
+    assert est.meaning == "within_ensemble_spread" and est.limit == 1.830
+    assert est.error == pytest.approx(max(0.037, 2 * math.hypot(0.015, 0.027)))
+    # the same means without standard errors: Richardson's verdict (they turn back)
+    assert extrapolate([0.004, 0.0025, 0.002], [1.868, 1.867, 1.830]).meaning != "within_ensemble_spread"
+    # a change beyond the noise is still extrapolated
+    est = extrapolate([0.004, 0.0025, 0.002], [1.50, 1.70, 1.76], [0.005, 0.005, 0.005])
+    assert est.meaning == "asymptotic"

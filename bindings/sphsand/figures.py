@@ -25,8 +25,8 @@ def _grid(paths):
 
 def fig11(paths, out):
     """Final runout and height against a, with Lube's laws. On a spacing ladder: the finest
-    rung's values, and the limits at zero spacing with their error bars where the ladder is in
-    the asymptotic range (convergence_flag 0 or 3). At one spacing: also the converged values
+    rung's values, and the limits at zero spacing with their error bars where the ladder gives
+    one (convergence_flag 0, 3 or 6: asymptotic, two rungs, within the ensemble's spread). At one spacing: also the converged values
     the expected error of that spacing implies (sphsand.accuracy), marked as estimates."""
     full = io.open_record(paths[0])
     ds = finest(full)
@@ -39,7 +39,7 @@ def fig11(paths, out):
         axes[1].plot(ds.aspect_ratio, p.height_final, "o-", color=line.get_color(), label=f"e0 = {e0:g}{dx_label}")
         if "runout_limit" in full:
             for k, what in enumerate(("runout", "height")):
-                ok = np.isin(full.convergence_flag.sel(quantity=what, e0=e0).values, (0, 3))
+                ok = np.isin(full.convergence_flag.sel(quantity=what, e0=e0).values, (0, 3, 6))
                 a_ok = full.aspect_ratio.values[ok]
                 axes[k].errorbar(a_ok, full[f"{what}_limit"].sel(e0=e0).values[ok],
                                  yerr=full[f"{what}_error"].sel(e0=e0).values[ok], fmt="s", mfc="none",

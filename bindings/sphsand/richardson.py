@@ -15,6 +15,12 @@ f_2 - f_3 of one sign) and the observed order must be plausible for the
 scheme (ORDER_RANGE). Otherwise no limit is given and the flag says why. With two rungs the
 order is assumed (first, the order of SPH's boundary and free-surface errors) and the safety
 factor is 3, as Roache prescribes for two grids; the flag says so.
+
+Rungs that are ensemble means (sphsand.ensemble) come with standard errors. Where both
+differences of the three finest means are within RESOLVED standard errors of the difference,
+the ladder cannot see the discretisation error under the round-off: no order is observed, and
+the limit is the finest mean with the error max(|f_3 - f_2|, RESOLVED se_23) (se_23 the standard
+error of f_3 - f_2), flag within_ensemble_spread: converged as far as the ensemble can tell.
 """
 
 from __future__ import annotations
@@ -30,7 +36,9 @@ ASSUMED_ORDER = 1.0
 ORDER_RANGE = (0.5, 4.0)  # observed orders outside this band are not taken as asymptotic
 
 FLAGS = {0: "asymptotic", 1: "non_monotone", 2: "order_out_of_range", 3: "two_rungs_assumed_order",
-         4: "missing_run", 5: "converged_to_round_off"}
+         4: "missing_run", 5: "converged_to_round_off", 6: "within_ensemble_spread"}
+#: rungs whose means differ by at most this many standard errors of the difference are not told apart
+RESOLVED = 2.0
 
 
 @dataclass(frozen=True)
@@ -67,13 +75,15 @@ def _order(dx: np.ndarray, f: np.ndarray) -> float:
     return 0.5 * (lo + hi)
 
 
-def extrapolate(spacings, values) -> Estimate:
+def extrapolate(spacings, values, standard_errors=None) -> Estimate:
     """The limit, error and observed order of `values` over `spacings` (any order; the three
-    finest rungs are used), with a flag (FLAGS)."""
+    finest rungs are used), with a flag (FLAGS). `standard_errors`: of each value, when the
+    values are ensemble means (NaN or None where not known)."""
     dx = np.asarray(spacings, dtype=float)
     f = np.asarray(values, dtype=float)
+    se = np.full(f.shape, np.nan) if standard_errors is None else np.asarray(standard_errors, dtype=float)
     order = np.argsort(-dx)
-    dx, f = dx[order], f[order]
+    dx, f, se = dx[order], f[order], se[order]
     if dx.size < 2 or not np.all(np.isfinite(f)):
         return Estimate(float("nan"), float("nan"), float("nan"), 4)
     if np.any(np.diff(dx) >= 0):
@@ -83,8 +93,11 @@ def extrapolate(spacings, values) -> Estimate:
         denom = r ** ASSUMED_ORDER - 1.0
         return Estimate(float(f[1] + (f[1] - f[0]) / denom),
                         float(SAFETY_FACTOR_TWO_RUNGS * abs(f[1] - f[0]) / denom), ASSUMED_ORDER, 3)
-    dx, f = dx[-3:], f[-3:]
+    dx, f, se = dx[-3:], f[-3:], se[-3:]
     d12, d23 = f[0] - f[1], f[1] - f[2]
+    se12, se23 = math.hypot(se[0], se[1]), math.hypot(se[1], se[2])
+    if np.isfinite(se12) and np.isfinite(se23) and abs(d12) <= RESOLVED * se12 and abs(d23) <= RESOLVED * se23:
+        return Estimate(float(f[2]), float(max(abs(d23), RESOLVED * se23)), float("nan"), 6)
     scale = max(abs(f[2]), 1e-300)
     if abs(d23) <= 1e-12 * scale and abs(d12) <= 1e-12 * scale:
         return Estimate(float(f[2]), 0.0, float("nan"), 5)

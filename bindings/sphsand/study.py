@@ -574,9 +574,10 @@ def _with_spacing_dimension(ds: xr.Dataset, study: dict) -> xr.Dataset:
     for q, name in enumerate(quantities):
         values = ds[f"{name}_final_mean" if in_ensemble else f"{name}_final"].values
         spread = ds[f"{name}_final_std"].values[-1] if in_ensemble else np.zeros(shape[1:])
+        errors = ensemble.standard_error(ds, f"{name}_final").values if in_ensemble else np.full(values.shape, np.nan)
         for i in range(shape[1]):
             for j in range(shape[2]):
-                est = richardson.extrapolate(spacings, values[:, i, j])
+                est = richardson.extrapolate(spacings, values[:, i, j], errors[:, i, j])
                 limit[q, i, j], order[q, i, j], flag[q, i, j] = est.limit, est.order, est.flag
                 error[q, i, j] = math.hypot(est.error, spread[i, j]) if np.isfinite(spread[i, j]) else est.error
     method = (f"Richardson extrapolation of the three finest rungs, f = f0 + C dx^p; error: the grid convergence "
@@ -585,7 +586,9 @@ def _with_spacing_dimension(ds: xr.Dataset, study: dict) -> xr.Dataset:
               f"F_s = {richardson.SAFETY_FACTOR_TWO_RUNGS:g})")
     if in_ensemble:
         method += ("; of the rungs' ensemble means, the error combined in quadrature with the finest rung's "
-                   "ensemble standard deviation")
+                   "ensemble standard deviation; where the three finest means differ by no more than "
+                   f"{richardson.RESOLVED:g} standard errors (within_ensemble_spread) the finest mean, its error "
+                   "the larger of the last change and that many standard errors")
     dims = ("aspect_ratio", "e0")
     for q, what in enumerate(quantities):
         long = ds[f"{what}_final"].attrs.get("long_name", what)
