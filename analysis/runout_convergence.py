@@ -92,11 +92,28 @@ def summary(runs: dict, a: float, spacings, name: str) -> dict:
             "targets": targets, "met": met}
 
 
+def target_table(runs: dict, names, a_vals, spacings) -> list:
+    """One row per measure: per aspect ratio the spread at the finest rung, the last change, the
+    limit's error bar and the 5 mm value's distance from the limit (all relative)."""
+    lines = ["| measure | " + " | ".join(f"a = {a:g}: spread / change / error bar / 5 mm" for a in a_vals) + " |",
+             "|---|" + "---|" * len(a_vals)]
+    for name in names:
+        cells = []
+        for a in a_vals:
+            s = summary(runs, a, spacings, name)
+            t = s["targets"]
+            cells.append(" / ".join(f"{100 * t[k]:.1f} %" if np.isfinite(t[k]) else "-"
+                                    for k in ("spread", "last_change", "error_bar", "at_5mm"))
+                         + (" (met)" if s["met"] else ""))
+        lines.append(f"| `{name}` | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 def tables(runs: dict) -> str:
     a_vals = sorted({a for a, _ in runs})
     spacings = sorted({dx for _, dx in runs}, reverse=True)
     names = list(next(iter(runs.values()))[0])
-    lines = []
+    lines = target_table(runs, names, a_vals, spacings)
     for name in names:
         lines += [f"**`{name}`**", "",
                   "| spacing (mm) | " + " | ".join(f"a = {a:g}: mean ± std (range, n)" for a in a_vals) + " |",

@@ -74,8 +74,9 @@ def main(argv=None) -> int:
         row = diagnose(ds, args.thickness)
         if keys is None:
             keys = list(row)
-            print("record " + " ".join(keys))
-        print(path.rsplit("/", 1)[-1] + " " + " ".join(f"{row[k]:.4g}" for k in keys))
+            print("| record | " + " | ".join(keys) + " |")
+            print("|---|" + "---|" * len(keys))
+        print(f"| {path.rsplit('/', 1)[-1]} | " + " | ".join(f"{row[k]:.3g}" for k in keys) + " |")
     return 0
 
 

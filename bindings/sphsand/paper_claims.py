@@ -87,7 +87,9 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
     """Per column: the final runout and height, the time of the peak front speed, the front
     speed at the start and at rest against the peak, the time the runout settles, the early
     uplift of the height and the height lost at the top, in particle spacings (from the height
-    at t = 0, after the geostatic stage). On a spacing ladder, of its finest rung."""
+    at t = 0, after the geostatic stage). On a spacing ladder, of its finest rung. The time
+    measures read the runout's series (the connected front's for a record written before the
+    runout measures, which has no other); a column without a series is left out."""
     from .study import finest
 
     ds = finest(ds)
@@ -99,10 +101,15 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
             if not _ok(ds, a, e0):
                 continue
             p = ds.sel(aspect_ratio=a, e0=e0)
-            runout, height = p.runout.values, p.height.values
+            series = "runout"
+            if not np.isfinite(p.runout.values).any() and "runout_connected" in p:
+                series = "runout_connected"  # a record written before the runout measures has only this series
+            runout, height = p[series].values, p.height.values
             keep = np.isfinite(runout) & np.isfinite(height)
+            if not keep.any():
+                continue
             tt, runout, height = t[keep], runout[keep], height[keep]
-            final = float(p.runout_final)
+            final = float(p[f"{series}_final"])
             rest = settle_time(tt, runout, final)
             speed = smoothed_speed(tt, runout)
             moving = tt <= rest
@@ -203,7 +210,7 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
     m = column_measures(ds)  # of the finest rung on a ladder
     rows = []
 
-    ensemble = not m.empty and bool(m.runout_final_se.notna().all())
+    ensemble = not m.empty and bool(m.runout_final_se.notna().any())  # a point of one member: not resolved
 
     def add(claim, criterion, measured, met, total, misses="", met_wide=np.nan, verdicts=None):
         rows.append({"claim": claim, "criterion": criterion, "measured": measured,
