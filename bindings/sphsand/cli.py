@@ -83,6 +83,7 @@ def _plot(args) -> int:
     import xarray as xr
 
     from .plotting import plot_snapshot
+    from .probes import PRIMARY_RUNOUT
 
     if not Path(args.record).is_file():
         print(f"sphsand: invalid option: {args.record} does not exist", file=sys.stderr)
@@ -93,7 +94,7 @@ def _plot(args) -> int:
             print(f"sphsand: {args.record} has no runout series (a scene without a probe)", file=sys.stderr)
             return 2
         fig, (ax_t, ax_d) = plt.subplots(1, 2, figsize=(12, 4), gridspec_kw={"width_ratios": [1, 1.6]})
-        ax_t.plot(ds.t, ds.runout, label="runout (d - di)/di")
+        ax_t.plot(ds.t, ds.runout, label=f"runout (d - di)/di ({PRIMARY_RUNOUT})")
         ax_t.plot(ds.t, ds.height, label="height h/di")
         ax_t.set(xlabel="t/tc", title=f"{ds.attrs['title']}: {ds.attrs['stop_reason']}")
         ax_t.legend()

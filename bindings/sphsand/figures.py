@@ -13,8 +13,11 @@ import numpy as np
 from . import accuracy, io
 from .lube import lube_height, lube_runout
 from .plotting import free_surface
-from .probes import failure_line
+from .probes import PRIMARY_RUNOUT, failure_line
 from .study import finest
+
+#: the runout axis names its measure (sphsand.probes.PRIMARY_RUNOUT)
+RUNOUT_LABEL = f"(d - di)/di ({PRIMARY_RUNOUT})"
 
 
 def _grid(paths):
@@ -52,7 +55,7 @@ def fig11(paths, out):
                              label=f"e0 = {e0:g}, {what} converged (estimate)" if k == 0 else None)
     axes[0].plot(a_fine, [lube_runout(a) for a in a_fine], "k--", label="Lube et al. (2005)")
     axes[1].plot(a_fine, [lube_height(a) for a in a_fine], "k--", label="Lube et al. (2005)")
-    axes[0].set(xlabel="aspect ratio a", ylabel="(d - di)/di", title="(a) final runout")
+    axes[0].set(xlabel="aspect ratio a", ylabel=RUNOUT_LABEL, title="(a) final runout")
     axes[1].set(xlabel="aspect ratio a", ylabel="h/di", title="(b) final height")
     for ax in axes:
         ax.legend(frameon=False)
@@ -71,7 +74,7 @@ def fig13_14(paths, out):
             p = ds.sel(aspect_ratio=a, e0=e0)
             axes[0, k].plot(ds.t, p.runout, label=f"e0 = {e0:g}")
             axes[1, k].plot(ds.t, p.height, label=f"e0 = {e0:g}")
-        axes[0, k].set(title=f"a = {a:g}", xlabel="t/tc", ylabel="(d - di)/di")
+        axes[0, k].set(title=f"a = {a:g}", xlabel="t/tc", ylabel=RUNOUT_LABEL)
         axes[1, k].set(xlabel="t/tc", ylabel="h/di")
         for ax in axes[:, k]:
             ax.grid(alpha=0.3)
