@@ -55,17 +55,21 @@ def measures(ds, thicknesses) -> dict:
     return out
 
 
+def records_at_rest(study: dict, results: Path):
+    """(a, variant, record) of every grid point of the study whose record came to rest."""
+    for label, (a, e0, variant) in grid_points(study).items():
+        path = Path(point_paths(results, label)["record"])
+        if path.is_file():
+            ds = point_record(io.open_record(path))
+            if ds.attrs.get("stop_reason") == "rest":
+                yield a, variant, ds
+
+
 def collect(study: dict, results: Path, thicknesses) -> dict:
     """{(a, spacing): [measures of each member at rest]}"""
     rungs = {v["name"]: float(v["spacing"]) for v in study["variants"] if "spacing" in v}
     runs: dict = {}
-    for label, (a, e0, variant) in grid_points(study).items():
-        path = Path(point_paths(results, label)["record"])
-        if not path.is_file():
-            continue
-        ds = point_record(io.open_record(path))
-        if ds.attrs.get("stop_reason") != "rest":
-            continue
+    for a, variant, ds in records_at_rest(study, results):
         runs.setdefault((a, rungs[variant]), []).append(measures(ds, thicknesses))
     return runs
 

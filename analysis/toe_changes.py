@@ -17,10 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from sphsand import io
-from sphsand.study import grid_points, load_study, point_paths, point_record
+from sphsand.study import load_study
 
-from .runout_convergence import measures
+from .runout_convergence import measures, records_at_rest
 from .toe_diagnosis import diagnose
 
 THICKNESS = 0.015
@@ -31,13 +30,7 @@ def rows_of(study: dict, label_of) -> dict:
     results = Path(f"results/{study['name']}")
     spacing = {v["name"]: float(v["spacing"]) for v in study["variants"]}
     out: dict = {}
-    for label, (a, e0, variant) in grid_points(study).items():
-        path = Path(point_paths(results, label)["record"])
-        if not path.is_file():
-            continue
-        ds = point_record(io.open_record(path))
-        if ds.attrs.get("stop_reason") != "rest":
-            continue
+    for a, variant, ds in records_at_rest(study, results):
         m = measures(ds, [THICKNESS])
         toe = diagnose(ds, THICKNESS)
         key = (a, round(spacing[variant] * 1000, 3), label_of(variant))
