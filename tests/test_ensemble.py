@@ -158,3 +158,26 @@ def test_members_are_scheduled_member_by_member():
     assert members == sorted(members)
     first = order[:len(order) // 4]
     assert [label.split("_")[2] for label in first[:3]] == ["dx10mm"] * 3 and first[-1].endswith("dx2mm_m0")
+
+
+def test_the_convergence_and_toe_analyses_read_an_ensembles_records(ensemble):
+    """analysis.runout_convergence (every measure per member from the final snapshot, the
+    targets) and analysis.toe_diagnosis read a study's records."""
+    import sys
+
+    sys.path.insert(0, str(ROOT))
+    from analysis.runout_convergence import measures, summary
+    from analysis.toe_diagnosis import diagnose
+    from sphsand import io
+    from sphsand.study import point_record
+
+    _, ds, tmp = ensemble
+    runs = [point_record(io.open_record(tmp / f"a1_e0.75_m{k}.nc")) for k in (0, 1)]
+    got = [measures(r, [0.015]) for r in runs]
+    for m, k in zip(got, (0, 1)):
+        assert m["q99"] == pytest.approx(float(ds.runout_q99_final.values[0, 0, k]))
+        assert m["connected"] == pytest.approx(float(ds.runout_connected_final.values[0, 0, k]))
+    s = summary({(1.0, 0.0125): got, (1.0, 0.025): got}, 1.0, [0.025, 0.0125], "q99")
+    assert s["rows"][-1]["n"] == 2 and s["rows"][-1]["mean"] == pytest.approx(np.mean([m["q99"] for m in got]))
+    toe = diagnose(runs[0], 0.015)
+    assert 0.0 <= toe["toe_share"] <= 1.0 and toe["all_n"] == runs[0].sizes["particle"]
