@@ -44,7 +44,6 @@ def deviation_table(full) -> pd.DataFrame:
     value it implies, both estimates. Every runout measure is given beside the primary one; in
     an ensemble the values are the members' means, with their standard deviations."""
     from . import accuracy
-    from .probes import RUNOUT_MEASURES
     from .study import finest
 
     ds = finest(full)
@@ -67,10 +66,10 @@ def deviation_table(full) -> pd.DataFrame:
             if "members_used" in p:  # an ensemble: the means' spread over the members
                 extra.update(members=int(p.members_used), runout_std=float(p.runout_final_std),
                              height_std=float(p.height_final_std))
-            for name in RUNOUT_MEASURES:  # every measure of the front beside the primary one
-                if f"{name}_final" in p:
-                    extra[name] = float(p[f"{name}_final"])
-                    extra[f"{name}_deviation"] = float(p[f"{name}_final"]) / lube_runout(float(a)) - 1.0
+            measures = [v[:-len("_final")] for v in p.data_vars if v.startswith("runout_") and v.endswith("_final")]
+            for name in measures:  # every measure of the front beside the primary one
+                extra[name] = float(p[f"{name}_final"])
+                extra[f"{name}_deviation"] = float(p[f"{name}_final"]) / lube_runout(float(a)) - 1.0
             for what in accuracy.quantities():  # the measure the expected error is of, and the height
                 if f"{what}_expected_error" in p and "runout_limit" not in full:
                     expected = float(p[f"{what}_expected_error"])

@@ -135,10 +135,13 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
 
 
 def _standard_error(p: xr.Dataset, name: str) -> float:
-    """The standard error of an ensemble's mean final value (NaN without an ensemble)."""
-    if f"{name}_std" not in p or "members_used" not in p or int(p.members_used) < 2:
+    """The standard error of an ensemble's mean final value (NaN without an ensemble, or of one
+    member)."""
+    from .ensemble import standard_error
+
+    if f"{name}_std" not in p or "members_used" not in p:
         return np.nan
-    return float(p[f"{name}_std"]) / np.sqrt(int(p.members_used))
+    return float(standard_error(p, name))
 
 
 #: a difference between two ensemble means decides an order only beyond this many combined standard errors

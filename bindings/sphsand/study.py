@@ -153,30 +153,27 @@ def member_variant(rung: str | None, member: int) -> str:
     return f"{rung}_m{member}" if rung else f"m{member}"
 
 
-def _resolution_variants(study: dict) -> list:
-    """The variants a `resolution` block makes: one per ladder rung (coarse first), and per rung
-    one per ensemble member. Member 0 runs in the lattice order, member k > 0 with
-    numerics.order_seed = k: the same physics, another order of every floating-point sum."""
-    rungs = [({"name": ladder_variant(dx), "spacing": dx}) for dx in ladder(study)] or [{"name": None}]
-    n = ensemble_size(study)
-    if n == 1:
-        return rungs
-    out = []
-    for rung in rungs:
-        for k in range(n):
-            v = {**rung, "name": member_variant(rung["name"], k)}
-            if k:
-                v["numerics"] = {"order_seed": k}
-            out.append(v)
-    return out
-
-
 def members(study: dict) -> list:
     """[(rung variant or None, member index or None, variant name)] of every variant a
-    `resolution` block makes, in the study's order."""
+    `resolution` block makes, in the study's order: the ladder's rungs coarse first (None
+    without a ladder), and per rung its ensemble's members (None without an ensemble)."""
     rungs = [ladder_variant(dx) for dx in ladder(study)] or [None]
     n = ensemble_size(study)
     return [(r, k if n > 1 else None, member_variant(r, k) if n > 1 else r) for r in rungs for k in range(n)]
+
+
+def _resolution_variants(study: dict) -> list:
+    """The variants a `resolution` block makes (`members`): a rung sets the spacing; member 0
+    runs in the lattice order, member k > 0 with numerics.order_seed = k: the same physics,
+    another order of every floating-point sum."""
+    spacing = {ladder_variant(dx): dx for dx in ladder(study)}
+    out = []
+    for rung, k, name in members(study):
+        v = {"name": name, **({"spacing": spacing[rung]} if rung else {})}
+        if k:
+            v["numerics"] = {"order_seed": k}
+        out.append(v)
+    return out
 
 
 def figure_points(study: dict) -> list:
@@ -239,19 +236,13 @@ def job_priorities(study: dict) -> dict:
     points = grid_points(study)
     cost = {label: estimated_core_seconds(study, *point) for label, point in points.items()}
     order = sorted(points, key=lambda label: -cost[label])
-    tiers = {name: (k or 0, rung) for rung, k, name in members(study)} if "resolution" in study else {}
+    n_rungs, n_members = max(1, len(ladder(study))), ensemble_size(study)
     rung_rank = {ladder_variant(dx): k for k, dx in enumerate(ladder(study))}
-    levels = sorted({(k, rung_rank.get(rung, 0)) for k, rung in tiers.values()})
+    # member by member, within a member rung by rung: the earlier the higher the tier
+    tier = {name: (n_members - 1 - (k or 0)) * n_rungs + (n_rungs - 1 - rung_rank.get(rung, 0))
+            for rung, k, name in members(study)} if "resolution" in study else {}
     n = len(order)
-
-    def tier(label):
-        variant = points[label][2]
-        if variant not in tiers:
-            return 0
-        k, rung = tiers[variant]
-        return len(levels) - 1 - levels.index((k, rung_rank.get(rung, 0)))
-
-    return {label: tier(label) * n + (n - order.index(label)) for label in points}
+    return {label: tier.get(points[label][2], 0) * n + (n - order.index(label)) for label in points}
 
 
 def load_study(source, schema: str | Path | None = None) -> dict:
