@@ -159,3 +159,42 @@ def test_a_termination_as_a_snapshot_is_taken_resumes_with_it(tmp_path, monkeypa
     resumed = runner.run(resolve(SCENE), threads=1, checkpoint=ck)
     assert resumed.resumed
     assert_same_bits(reference, record.build(resumed))
+
+
+def test_a_termination_inside_the_bookkeeping_waits_for_its_end(tmp_path, monkeypatch):
+    """Python runs a SIGTERM handler at some later bytecode of the main thread, so a signal that
+    arrives as advance returns can run its handler in the middle of the output's bookkeeping
+    (after the output counter moved, before the series took the sample): the Terminated waits for
+    the bookkeeping to end, and the resumed run has every output (it used to lose one)."""
+    import signal
+
+    from sphsand import record
+
+    reference = record.build(runner.run(resolve(SCENE), threads=1))
+    ck = tmp_path / "ck.npz"
+    before = signal.getsignal(signal.SIGTERM)
+    runner.terminate_on_sigterm()
+    real = runner.probes_mod.for_scene
+    calls = {"n": 0}
+
+    def probe_with_signal(scene):
+        measure = real(scene)
+
+        def probe(sim):
+            calls["n"] += 1
+            if calls["n"] == 4:  # the handler runs here, inside the bookkeeping of the third output
+                signal.getsignal(signal.SIGTERM)(signal.SIGTERM, None)
+            return measure(sim)
+
+        return probe
+
+    monkeypatch.setattr(runner.probes_mod, "for_scene", probe_with_signal)
+    try:
+        with pytest.raises(runner.Terminated):
+            runner.run(resolve(SCENE), threads=1, checkpoint=ck)
+    finally:
+        signal.signal(signal.SIGTERM, before)
+    monkeypatch.setattr(runner.probes_mod, "for_scene", real)
+    resumed = runner.run(resolve(SCENE), threads=1, checkpoint=ck)
+    assert resumed.resumed
+    assert_same_bits(reference, record.build(resumed))

@@ -92,22 +92,26 @@ class Terminated(Exception):
     writes a checkpoint of the current step before letting it propagate."""
 
 
+_deferral = {"depth": 0, "pending": None}  # SIGTERM held back by sigterm_deferred (main thread only)
+
+
 @contextlib.contextmanager
 def sigterm_deferred():
     """Holds SIGTERM back while the run's bookkeeping (snapshots, series, output counter, rest
-    test) changes, so that a checkpoint written on SIGTERM never holds half of it; the signal is
-    delivered when the block ends. Where signal masks do not exist, a no-op."""
-    import signal
-
-    mask = getattr(signal, "pthread_sigmask", None)
-    if mask is None:
-        yield
-        return
-    mask(signal.SIG_BLOCK, {signal.SIGTERM})
+    test) changes, so that a checkpoint written on SIGTERM never holds half of it: a SIGTERM whose
+    handler runs inside the block is remembered and raised as :class:`Terminated` when the block
+    ends. The deferral is in the handler itself, not in the signal mask: Python runs a handler at
+    some later bytecode of the main thread, so a signal that arrived just before a masked block
+    could still raise inside it."""
+    _deferral["depth"] += 1
     try:
         yield
     finally:
-        mask(signal.SIG_UNBLOCK, {signal.SIGTERM})
+        _deferral["depth"] -= 1
+    pending = _deferral["pending"]
+    if pending is not None and _deferral["depth"] == 0:
+        _deferral["pending"] = None
+        raise Terminated(pending)
 
 
 def _taken(snapshots: list, t: float) -> bool:
@@ -116,11 +120,16 @@ def _taken(snapshots: list, t: float) -> bool:
 
 
 def terminate_on_sigterm() -> None:
-    """Turns SIGTERM into :class:`Terminated` (checked by the engine between steps)."""
+    """Turns SIGTERM into :class:`Terminated` (checked by the engine between steps; held back
+    inside :func:`sigterm_deferred`)."""
     import signal
 
     def handler(signum, frame):
-        raise Terminated(f"terminated by signal {signum}")
+        message = f"terminated by signal {signum}"
+        if _deferral["depth"] > 0:
+            _deferral["pending"] = message
+            return
+        raise Terminated(message)
 
     signal.signal(signal.SIGTERM, handler)
 
