@@ -6,7 +6,7 @@ STUDY   ?= quick
 CORES   ?= 2
 SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not -name '*.pyc' 2>/dev/null)
 
-.PHONY: install dev test test-slow test-unit study bench bench-whole bench-peer clean
+.PHONY: install dev test test-slow test-unit study notebook bench bench-whole bench-peer clean
 
 install: $(VENV)/.installed
 
@@ -35,9 +35,24 @@ test-unit: install
 	$(PY) -m pytest -q -m unit
 
 # the default study end to end: every grid point, collapse.nc, figures, report.html
+# A failed point is data: the report is written whenever collapse.nc is, and the target then
+# exits 1 with the summary line (n failed of N) when any point failed. STUDY_FILE and WORKDIR
+# (results go to WORKDIR/results/<name>) run a study file from elsewhere.
+STUDY_FILE ?= studies/$(STUDY).yaml
+WORKDIR    ?= .
 study: install
-	$(VENV)/bin/snakemake --cores $(CORES) --keep-going --rerun-incomplete --configfile studies/$(STUDY).yaml
-	$(VENV)/bin/snakemake --cores 1 --configfile studies/$(STUDY).yaml --report results/$(STUDY)/report.html
+	@name=$$($(PY) -c "import sys, yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" $(STUDY_FILE)) || exit 2; \
+	sm="$(VENV)/bin/snakemake -s $(CURDIR)/Snakefile --directory $(WORKDIR) --configfile $(abspath $(STUDY_FILE))"; \
+	$$sm --cores $(CORES) --keep-going --rerun-incomplete; rc=$$?; \
+	if [ -f $(WORKDIR)/results/$$name/collapse.nc ]; then \
+	  $$sm --cores 1 --report results/$$name/report.html || rc=1; fi; \
+	$(VENV)/bin/sphsand status $(STUDY_FILE) --results $(WORKDIR)/results/$$name --brief || rc=1; exit $$rc
+
+# the example notebook in JupyterLab, installed into the venv on first use; it opens
+# results/$(STUDY)/collapse.nc (make study first)
+notebook: install
+	$(PY) -c "import jupyterlab" 2>/dev/null || $(PY) -m pip install -q jupyterlab
+	cd analysis && SPHSAND_STUDY=$(STUDY) ../$(VENV)/bin/jupyter lab example.ipynb
 
 # REF=<revision> (a tag such as v0.1.0, a branch or a commit): this build against that one, the
 # 10k SIMSAND column interleaved round by round in one run (benchmarks/bench_compare.py)

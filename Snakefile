@@ -11,6 +11,13 @@ if not config:  # no --configfile: the default study (a default configfile would
 
 
 include: "workflow/rules/common.smk"
+
+
+# the report's landing page: the study, its spacing, its expected error and its failures
+# (written with collapse.nc by the combine step, sphsand.landing)
+report: os.path.abspath(f"{RESULTS}/landing.rst")
+
+
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/combine.smk"
 include: "workflow/rules/figures.smk"

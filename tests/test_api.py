@@ -185,3 +185,74 @@ def test_run_with_progress_true_draws_a_bar(capsys):
              "run": {"t_end": 0.02, "output_interval": 0.01, "geostatic": {"max_time": 0.2}}}
     ds = run(scene, progress=True)
     assert ds.attrs["stop_reason"] == "t_end" and "collapse" in capsys.readouterr().err
+
+
+def test_an_existing_output_is_not_replaced_unless_asked(tmp_path):
+    """`sphsand run` refuses an --out that exists (exit 2, the file untouched) unless --overwrite;
+    a missing output folder is created."""
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump(small_collapse(t_end=0.01)))
+    out = tmp_path / "new" / "folder" / "out.nc"
+    cmd = [sys.executable, "-m", "sphsand", "run", str(scene), "--out", str(out), "--quiet"]
+    assert subprocess.run(cmd, capture_output=True, text=True).returncode == 0 and out.is_file()
+    before = out.read_bytes()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 2 and "exists" in r.stderr and "--overwrite" in r.stderr
+    assert out.read_bytes() == before
+    r = subprocess.run([*cmd, "--overwrite"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+
+
+def test_settle_then_advance_is_what_run_does():
+    """The Python API as the CLI: Simulation.settle() is run's geostatic stage, and advancing
+    through the same output times after it gives the run's state bit for bit; every view is a
+    property that dir() and help() show; sim.field() gives the original order."""
+    from sphsand import resolve, runner
+
+    scene = {"scene": "column", "spacing": 0.0125, "column": {"aspect_ratio": 1.0},
+             "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}},
+             "run": {"t_end": 0.02, "output_interval": 0.01}}
+    out = runner.run(resolve(scene), threads=1)
+    sim = Simulation(scene, threads=1)
+    geo = sim.settle()
+    assert geo["converged"] and sim.time == 0.0
+    assert geo == out.geostatic
+    for k in (1, 2):
+        sim.advance(k * 0.01)
+    assert np.array_equal(sim.field("position"), out.sim.field("position"))
+    assert np.array_equal(sim.field("stress"), out.sim.field("stress"))
+    for name in ("position", "velocity", "stress", "density"):
+        assert name in dir(sim) and "original order" in getattr(Simulation, name).__doc__
+    assert not np.array_equal(np.asarray(sim.id), np.arange(sim.n_material))  # rows re-sorted by cell
+
+
+def test_a_custom_form_run_at_another_spacing_is_the_template_at_that_spacing(tmp_path):
+    """`sphsand template --custom` writes the scene in physical sizes: the walls reach past the
+    corners and the domain past the walls by lengths that do not depend on the spacing, and the
+    walls' dummies sit on the scene's lattice whatever the span. Changing only `spacing` in the
+    printed form gives the template's run at that spacing, bit for bit (it used to keep the
+    printed spacing's wall ends, and the gate's dummies, counted from the wall's top, moved
+    half a spacing off the material's rows)."""
+    from sphsand import resolve
+
+    cmd = [sys.executable, "-m", "sphsand", "template", "column", "--aspect-ratio", "0.5", "--spacing", "0.0125",
+           "--custom"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    custom = yaml.safe_load(r.stdout[r.stdout.index("# sphsand "):])
+    custom["spacing"] = 0.00625
+    template = {"scene": "column", "spacing": 0.00625, "column": {"aspect_ratio": 0.5},
+                "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}}}
+    a, b = resolve(custom), resolve(template)
+    for key in ("positions", "stresses"):
+        np.testing.assert_array_equal(a.engine[key], b.engine[key])
+    assert a.engine["walls"] == b.engine["walls"] and a.engine["domain"] == b.engine["domain"]
+    ra, rb = run(custom, threads=1), run(template, threads=1)
+    for name in ("runout", "height", "kinetic_energy", "position"):
+        np.testing.assert_array_equal(ra[name].values, rb[name].values)
+    # the dummies continue the material's lattice: along the base at the material's columns
+    sim = Simulation(template)
+    x = np.asarray(sim.engine.wall_position)
+    assert len(x) > 0
+    offsets = np.abs(np.round(x / 0.00625 - 0.5) - (x / 0.00625 - 0.5))
+    assert offsets.max() < 1e-6

@@ -149,7 +149,7 @@ def test_cli_version_and_exit_codes_in_help():
     assert r.returncode == 0 and __version__ != "unknown"
     assert r.stdout.strip().splitlines()[-1] == f"sphsand {__version__}"
     h = subprocess.run([sys.executable, "-m", "sphsand", "run", "--help"], capture_output=True, text=True).stdout
-    for code in ("0 ", "1 ", "2 ", "143"):
+    for code in ("0 ", "1 ", "2 ", "130", "143"):
         assert f"\n  {code}" in h
     assert "``" not in h
 

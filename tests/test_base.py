@@ -68,10 +68,11 @@ def test_fixed_base_runs_shorter_and_stands_steeper_than_a_coulomb_base(bases):
     assert slopes["fixed"] > math.degrees(math.atan(MU_PLATE))
 
 
-# recorded with the Coulomb law at the plane for the plates (a = 1.5, 10 mm, e0 = 0.95, 1 thread
-# or 2: the result does not depend on the thread count): the connected front, the front with 1 %
-# of the mass beyond it (the record's runout) and the height
-PINNED_CONNECTED, PINNED_RUNOUT, PINNED_HEIGHT = 1.7479, 1.5540, 1.1147
+# recorded with the Coulomb law at the plane for the plates and the wall dummies on the scene's
+# lattice (a = 1.5, 10 mm, e0 = 0.95, 1 thread or 2: the result does not depend on the thread
+# count): the connected front, the front with 1 % of the mass beyond it (the record's runout)
+# and the height
+PINNED_CONNECTED, PINNED_RUNOUT, PINNED_HEIGHT = 1.6183, 1.5683, 1.1191
 
 
 def test_regression_pin_of_a_ci_sized_column(bases):

@@ -42,7 +42,7 @@ def assert_same_bits(a, b):
         assert a.attrs[key] == b.attrs[key], key
 
 
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM, signal.SIGINT], ids=["SIGKILL", "SIGTERM", "SIGINT"])
 def test_killed_run_resumes_bitwise(reference, sig):
     d, ref = reference
     out, ck = d / f"run{int(sig)}.nc", d / f"run{int(sig)}.nc.checkpoint.npz"
@@ -53,7 +53,9 @@ def test_killed_run_resumes_bitwise(reference, sig):
     time.sleep(0.3)
     proc.send_signal(sig)
     rc = proc.wait()
-    assert rc == (-9 if sig == signal.SIGKILL else 143), proc.stderr.read()
+    stderr = proc.stderr.read()
+    assert rc == {signal.SIGKILL: -9, signal.SIGTERM: 143, signal.SIGINT: 130}[sig], stderr
+    assert "Traceback" not in stderr  # Ctrl-C as SIGTERM: a checkpoint and one line, no traceback
     assert ck.exists() and not out.exists()
     # no half-written record (a SIGKILL during a checkpoint write may leave the checkpoint's own
     # temporary file, which the finished run removes below)
@@ -172,7 +174,7 @@ def test_a_termination_inside_the_bookkeeping_waits_for_its_end(tmp_path, monkey
 
     reference = record.build(runner.run(resolve(SCENE), threads=1))
     ck = tmp_path / "ck.npz"
-    before = signal.getsignal(signal.SIGTERM)
+    before = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM, signal.SIGINT)}
     runner.terminate_on_sigterm()
     real = runner.probes_mod.for_scene
     calls = {"n": 0}
@@ -193,8 +195,31 @@ def test_a_termination_inside_the_bookkeeping_waits_for_its_end(tmp_path, monkey
         with pytest.raises(runner.Terminated):
             runner.run(resolve(SCENE), threads=1, checkpoint=ck)
     finally:
-        signal.signal(signal.SIGTERM, before)
+        for sig, handler in before.items():
+            signal.signal(sig, handler)
     monkeypatch.setattr(runner.probes_mod, "for_scene", real)
     resumed = runner.run(resolve(SCENE), threads=1, checkpoint=ck)
     assert resumed.resumed
     assert_same_bits(reference, record.build(resumed))
+
+
+def test_a_run_the_engine_refuses_or_that_breaks_is_a_failed_record(monkeypatch):
+    """Failures are data: a scene whose initial state the engine refuses (a fixed time step above
+    the stable one) and a run that raises an internal error both give an outcome marked failed
+    with the reason, and a record with the final values as NaN."""
+    from sphsand import record
+
+    refused = runner.run({**SCENE, "numerics": {"time_step": 0.01}}, threads=1)
+    assert refused.failed and refused.sim is None and refused.error.startswith("refused at start")
+    ds = record.build(refused)
+    assert ds.attrs["failed"] == 1 and ds.attrs["steps"] == 0 and np.isnan(float(ds.runout_final))
+    assert ds.attrs["n_particles"] == 200
+
+    def broken(scene):
+        def probe(sim):
+            raise ValueError("a defect")
+        return probe
+
+    monkeypatch.setattr(runner.probes_mod, "for_scene", broken)
+    out = runner.run(resolve(SCENE), threads=1)
+    assert out.failed and out.error == "internal error ValueError: a defect"

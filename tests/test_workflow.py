@@ -116,28 +116,44 @@ def test_a_job_logs_its_progress(tiny_result):
     assert ", runout " in lines[-1] and ", height " in lines[-1]
 
 
-def test_notebook_executes(tiny_result, tmp_path):
-    """analysis/example.ipynb, the users' example, runs on a study's collapse.nc and draws its
-    figures and table."""
+def test_notebook_executes_as_shipped(tiny_result, tmp_path):
+    """analysis/example.ipynb, the users' example, runs as shipped: its kernel started in the
+    notebook's folder of a project (as Jupyter starts it), no environment variable, it finds
+    results/quick/collapse.nc of that project (here the tiny study's, a corner of the quick
+    grid) and draws its figures and table."""
     import nbformat
     from nbclient import NotebookClient
 
+    project = tmp_path / "project"
+    (project / "analysis").mkdir(parents=True)
+    (project / "Snakefile").write_text("")
+    (project / "results" / "quick").mkdir(parents=True)
+    shutil.copy(tiny_result / "collapse.nc", project / "results" / "quick" / "collapse.nc")
     nb = nbformat.read(ROOT / "analysis" / "example.ipynb", as_version=4)
-    os.environ["SPHSAND_COLLAPSE"] = str(tiny_result / "collapse.nc")
-    NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    env = {k: v for k, v in os.environ.items() if k not in ("SPHSAND_COLLAPSE", "SPHSAND_STUDY")}
+    previous = os.environ.copy()
+    os.environ.clear()
+    os.environ.update(env)
+    try:
+        NotebookClient(nb, timeout=300, kernel_name="python3",
+                       resources={"metadata": {"path": str(project / "analysis")}}).execute()
+    finally:
+        os.environ.clear()
+        os.environ.update(previous)
     outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
     assert not [o for o in outputs if o.output_type == "error"]
+    assert str(project / "results" / "quick" / "collapse.nc") in str(nb.cells[1].outputs)
     assert sum("image/png" in o.get("data", {}) for o in outputs) == 2
     assert "runout / Lube" in str(nb.cells[-1].outputs[0]["data"]["text/plain"])
 
 
 def test_failed_run_is_reported_with_its_grid_point(tmp_path):
-    """A base too short for the runout (runout_room 0.3 di) lets the flow leave the domain: the
+    """A base too short for the runout (runout_room 0.1 di) lets the flow leave the domain: the
     guard stops each run, its record is written marked failed with the reason (step, time,
     particle), the combine step lists each grid point with its reason, and the workflow
     finishes."""
     name = "pytest_fail"
-    scene = {**TINY["scene"], "column": {"aspect_ratio": 1.0, "runout_room": 0.3}}
+    scene = {**TINY["scene"], "column": {"aspect_ratio": 1.0, "runout_room": 0.1}}
     path = study_file(tmp_path, name, scene=scene, grid={"aspect_ratio": [1.0], "e0": [0.75, 1.05]})
     r = snakemake("results/pytest_fail/collapse.nc", "--cores", "2", "--configfile", str(path), workdir=tmp_path)
     results = tmp_path / "results" / name
@@ -191,40 +207,71 @@ def test_study_variants_combine_into_a_convergence_table(tmp_path):
     assert json.loads(ds.attrs["missing_points"]) == []
 
 
-def test_a_grid_points_record_reads_as_a_single_runs(tmp_path):
-    """A study's record carries one-element grid dimensions; `point_record` drops them, so the
-    tools that read single runs' records (here `analysis.deposit_toe --records`) read it too."""
+def test_every_reader_takes_a_run_record_and_a_study_record(tmp_path):
+    """One record format: a study's run record is an ordinary run record, its grid point as
+    scalar coordinates (a record of before 0.2.0, with one-element grid dimensions, reads the
+    same). `sphsand plot`, plot_snapshot, export_vtk, `analysis.deposit_toe --records`, status
+    and combine take a `sphsand run` record and a study's alike."""
+    import matplotlib
+
+    matplotlib.use("Agg")
     from sphsand import io
-    from sphsand.study import load_study, point_record, run_point
+    from sphsand.cli import main
+    from sphsand.plotting import export_vtk, plot_snapshot
+    from sphsand.status import status
+    from sphsand.study import combine, grid_scene, load_study, run_point
 
-    study = load_study({**TINY, "scene": {**TINY["scene"], "run": {"t_end": 0.02, "geostatic": {"max_time": 0.2}}}})
-    path = tmp_path / "a0.5_e0.75.nc"
-    run_point(study, 0.5, 0.75, path)
-    ds = io.open_record(path)
-    assert ds.runout_final.dims == ("aspect_ratio", "e0")
-    single = point_record(ds)
-    assert single.runout_final.dims == () and single.position.dims[0] == "snapshot"
-    assert float(single.runout_final) == float(ds.runout_final.squeeze())
-    assert point_record(single).identical(single)
-    r = subprocess.run([sys.executable, "-m", "analysis.deposit_toe", "--records", str(path)], cwd=ROOT,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    assert f"runout {float(single.runout_final):.4g}" in r.stdout
+    study = load_study({**TINY, "grid": {"aspect_ratio": [0.5], "e0": [0.75, 1.05]},
+                        "scene": {**TINY["scene"], "run": {"t_end": 0.02, "geostatic": {"max_time": 0.2}}}})
+    results = tmp_path / "results"
+    of_study = results / "runs" / "a0.5_e0.75.nc"
+    run_point(study, 0.5, 0.75, of_study)
+    single = tmp_path / "single.nc"
+    (tmp_path / "scene.yaml").write_text(yaml.safe_dump(grid_scene(study, 0.5, 1.05)))
+    assert main(["run", str(tmp_path / "scene.yaml"), "--out", str(single), "--quiet"]) == 0
+    ds = io.open_record(of_study)
+    assert ds.runout_final.dims == () and float(ds.aspect_ratio) == 0.5 and float(ds.e0) == 0.75
+    with xr.open_dataset(of_study) as raw:  # the file itself, not only the reader, has no grid dimensions
+        assert not {"aspect_ratio", "e0", "variant"} & set(raw.dims)
+    # a record as 0.1.0 wrote it: one-element grid dimensions
+    old = tmp_path / "old.nc"
+    ds.expand_dims(aspect_ratio=[0.5], e0=[0.75]).to_netcdf(old)
+    for path in (of_study, single, old):
+        record = io.open_record(path)
+        assert record.runout_final.dims == () and record.position.dims[0] == "snapshot", path
+        assert main(["plot", str(path), "--out", str(tmp_path / f"{path.stem}.png")]) == 0, path
+        plot_snapshot(xr.open_dataset(path))
+        assert export_vtk(xr.open_dataset(path), tmp_path / f"vtk_{path.stem}").is_file()
+        r = subprocess.run([sys.executable, "-m", "analysis.deposit_toe", "--records", str(path)], cwd=ROOT,
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        assert f"runout {float(record.runout_final):.4g}" in r.stdout
+    shutil.copy(single, results / "runs" / "a0.5_e1.05.nc")  # a run of the point's scene is its record
+    assert [r["state"] for r in status(study, results)] == ["done", "done"]
+    combined = combine(sorted((results / "runs").glob("*.nc")), tmp_path / "collapse.nc", study)
+    assert float(combined.runout_final.sel(aspect_ratio=0.5, e0=0.75)) == float(ds.runout_final)
 
 
-def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
-    """`python -m sphsand status STUDY.yaml` reads the workflow's layout: a record in runs/ is
-    done (with its wall time), a checkpoint in checkpoints/ is in progress (with the simulated
-    time and the wall time so far), anything else is pending."""
+def test_status_tells_done_failed_running_checkpointed_and_pending_points(tmp_path, capsys, monkeypatch):
+    """`sphsand status STUDY.yaml`, run from any directory, finds the results of the project the
+    study file is in and reads the workflow's layout: a record in runs/ is done (with its wall
+    time) or failed (with its reason), a checkpoint in checkpoints/ is checkpointed (with the
+    simulated time and the wall time so far), a job whose log is being written is running, the
+    rest pending; points not done carry an estimate of the time left. A failed point makes the
+    exit status 1."""
     from sphsand import Simulation, checkpoint
     from sphsand.cli import main
-    from sphsand.study import grid_scene, load_study, run_point, status
+    from sphsand.status import status
+    from sphsand.study import grid_scene, load_study, run_point
 
-    study_file = tmp_path / "tiny.yaml"
+    project = tmp_path / "project"
+    (project / "studies").mkdir(parents=True)
+    (project / "Snakefile").write_text("")
+    study_file = project / "studies" / "tiny.yaml"
     study_file.write_text(yaml.safe_dump({**TINY, "scene": {**TINY["scene"], "run": {
         "t_end": 0.02, "geostatic": {"max_time": 0.2}}}}))
     study = load_study(study_file)
-    results = tmp_path / "results"
+    results = project / "results" / "tiny"
     run_point(study, 0.5, 0.75, results / "runs" / "a0.5_e0.75.nc")
     sim = Simulation(grid_scene(study, 1.0, 1.05))
     for _ in range(3):
@@ -234,35 +281,54 @@ def test_status_tells_done_checkpointed_and_pending_points(tmp_path, capsys):
     (results / "benchmarks" / "a0.5_e0.75.tsv").write_text(
         "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
         "2351.52\t0:39:11\t100.50\t190.92\t72.67\t81.90\t5.87\t3.75\t50.34\t1184.03\n")
+    (results / "logs").mkdir()
+    (results / "logs" / "a1_e0.75.log").write_text("2026-01-01 00:00:00,000 INFO t/tc 0.1\n")  # written just now
     rows = {r["point"]: r for r in status(study, results)}
     assert rows["a0.5_e0.75"]["state"] == "done" and rows["a0.5_e0.75"]["wall_time"] > 0
     assert rows["a0.5_e0.75"]["cpu_time"] == 1184.03 and rows["a0.5_e0.75"]["piece_wall_time"] == 2351.52
     assert rows["a0.5_e0.75"]["resumed"] is False and "cpu_time" not in rows["a1_e1.05"]
     assert rows["a1_e1.05"]["state"] == "checkpointed"
     assert rows["a1_e1.05"]["steps"] == 3 and rows["a1_e1.05"]["wall_time"] == 12.5
-    assert rows["a1_e0.75"]["state"] == rows["a0.5_e1.05"]["state"] == "pending"
-    assert main(["status", str(study_file), "--results", str(results)]) == 0
+    assert rows["a1_e0.75"]["state"] == "running" and rows["a0.5_e1.05"]["state"] == "pending"
+    assert all(rows[p]["left"] > 0 for p in ("a1_e0.75", "a0.5_e1.05"))
+    monkeypatch.chdir(tmp_path)  # elsewhere: the results are found from the study file
+    assert main(["status", str(study_file)]) == 0
     out = capsys.readouterr().out
-    assert "1 of 4 done" in out and "1 checkpointed (12 s so far)" in out
+    assert "1 of 4 done, 1 running, 1 checkpointed, 1 pending" in out
     assert "cpu 1184 s of 2352 s" in out
+    # a failed point: listed with its reason, and the exit status says so
+    failing = load_study({**study, "scene": {**study["scene"], "run": {"t_end": 0.02, "geostatic": {"max_time": 0.001}}}})
+    run_point(failing, 0.5, 1.05, results / "runs" / "a0.5_e1.05.nc")
+    assert main(["status", str(study_file)]) == 1
+    out = capsys.readouterr().out
+    assert "a0.5_e1.05" in out and "failed" in out and "geostatic stage did not come to rest" in out
+    assert "1 failed" in out
 
 
-def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
-    """The cost model (sphsand.study.estimated_core_seconds) against the paper grid's measured
-    core-seconds at 2 mm (0.1.0, one thread, e0 = 0.75: 57 / 197 / 375 / 1,169 / 4,397 / 6,333 s
-    at a = 0.5 / 1 / 1.5 / 3 / 7 / 9): within 15 %, the longest first, and every job asks a
-    cluster for more than its estimate but not a day."""
-    from sphsand.study import estimated_core_seconds, grid_points, job_priorities, load_study, runtime_minutes
+def test_cost_model_against_measured_runs_orders_the_grid_and_sizes_each_job():
+    """The cost model (sphsand.cost) against measured runs, one thread: the steps to rest of the
+    runout-convergence columns (cfl 0.8, 10 to 2 mm) within 25 % (measured: 0.82-1.15 of the estimate); the wall time of the quick
+    grid's jobs (12.5 mm, cfl 0.2, this project's 2-core Intel VM) and of the paper grid's at
+    2 mm (0.1.0, cfl 0.2, AMD EPYC) within the range the model states; the longest first; every
+    job asks a cluster for more than its estimate but not a day."""
+    from sphsand import cost
+    from sphsand.study import estimated_core_seconds, grid_points, grid_scene, job_priorities, load_study, runtime_minutes
 
+    convergence = load_study(ROOT / "studies/runout_convergence.yaml")
+    measured_steps = {("dx10mm", 0.5): 1636, ("dx2mm", 0.5): 9446, ("dx5mm", 1.5): 9223, ("dx2mm", 1.5): 22160,
+                      ("dx10mm", 7.0): 10784, ("dx2mm", 7.0): 56005}
+    for (rung, a), steps in measured_steps.items():
+        assert cost.estimate(grid_scene(convergence, a, 0.95, f"{rung}_m0"), 0.8, a)["steps"] == pytest.approx(
+            steps, rel=0.25), (rung, a)
+    low, high = cost.MEASURED_OVER_ESTIMATE
+    quick = load_study(ROOT / "studies/quick.yaml")
+    for a, seconds in {0.5: 2.55, 1.0: 3.6, 1.5: 5.0, 3.0: 11.7, 7.0: 36.1, 9.0: 47.4}.items():
+        assert low <= seconds / estimated_core_seconds(quick, a, 0.95) <= high, a
     study = load_study(ROOT / "studies/paper.yaml")
-    measured = {0.5: 57, 1.0: 197, 1.5: 375, 3.0: 1169, 7.0: 4397, 9.0: 6333}
     at_measured_step = copy.deepcopy(study)  # those runs had the default cfl 0.2; the study runs 0.8
     at_measured_step["scene"]["numerics"] = {**study["scene"].get("numerics", {}), "cfl": 0.2}
-    for a, seconds in measured.items():
-        assert estimated_core_seconds(at_measured_step, a, 0.75) == pytest.approx(seconds, rel=0.15), a
-        # the steps scale as 1 / cfl
-        assert estimated_core_seconds(study, a, 0.75) == pytest.approx(
-            seconds * 0.2 / study["scene"]["numerics"]["cfl"], rel=0.15), a
+    for a, seconds in {0.5: 57, 1.0: 197, 1.5: 375, 3.0: 1169, 7.0: 4397, 9.0: 6333}.items():
+        assert low <= seconds / estimated_core_seconds(at_measured_step, a, 0.75) <= high, a
     prio = job_priorities(study)
     order = sorted(grid_points(study), key=lambda p: -prio[p])
     assert order[0].startswith("a9_") and order[-1].startswith("a0.5_")
@@ -272,22 +338,29 @@ def test_cost_model_orders_the_paper_grid_and_sizes_each_job():
 
 
 def test_cost_model_counts_a_3d_slab_by_its_particles_and_their_cost():
-    """A 3D slab's estimate: the 2D column's times its particles across the slab times the cost
-    of a 3D particle-step over a 2D one (measured, sphsand.study.PARTICLE_STEP_COST_3D, benchmarks/cost_3d.py)."""
-    from sphsand.study import PARTICLE_STEP_COST_3D, estimated_core_seconds, load_study
+    """A 3D slab's estimate: the 2D column's particle-steps times the particles across the slab
+    times the cost of a 3D particle-step over a 2D one (measured, sphsand.cost.PARTICLE_STEP_COST_3D,
+    benchmarks/cost_3d.py)."""
+    from sphsand import cost
+    from sphsand.study import grid_scene, load_study
 
     study = load_study(ROOT / "studies/convergence.yaml")
-    plane, slab = (estimated_core_seconds(study, 1.5, 0.95, v) for v in ("dx5", "dx5_3d"))
-    assert slab == pytest.approx(plane * PARTICLE_STEP_COST_3D * 0.05 / 0.005)
-    assert 4.0 <= PARTICLE_STEP_COST_3D <= 8.1  # the measured range
+    plane, slab = (cost.estimate(grid_scene(study, 1.5, 0.95, v), 0.2, 1.5) for v in ("dx5", "dx5_3d"))
+    assert slab["steps"] == plane["steps"] and slab["particles"] == plane["particles"] * 10
+    per_step = [(e["core_seconds"] - cost.STARTUP_SECONDS) / e["steps"] - cost.SECONDS_PER_STEP for e in (plane, slab)]
+    assert per_step[1] == pytest.approx(per_step[0] * cost.PARTICLE_STEP_COST_3D * 10)
+    assert 4.0 <= cost.PARTICLE_STEP_COST_3D <= 8.1  # the measured range
 
 
 def test_status_works_from_any_directory(tmp_path):
-    """The study schema ships with the package: `sphsand status` needs no repository around it."""
+    """The study schema ships with the package: `sphsand status` needs no repository around it;
+    with no results where it looks it says so."""
     r = subprocess.run([sys.executable, "-m", "sphsand", "status", str(ROOT / "studies/quick.yaml"),
                         "--results", str(tmp_path / "none")], cwd=tmp_path, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.count("pending") == 24 and "0 of 24 done" in r.stdout
+    states = [line.split()[1] for line in r.stdout.splitlines() if line.startswith("a")]
+    assert states == ["pending"] * 24 and "0 of 24 done, 24 pending" in r.stdout
+    assert "no results of study quick at" in r.stderr
 
 
 def test_a_study_over_a_dotted_scene_key(tmp_path):
@@ -306,3 +379,39 @@ def test_a_study_over_a_dotted_scene_key(tmp_path):
     for value, label in ((0.5, "0.5"), (2.0, "2")):
         with xr.open_dataset(results / "runs" / f"a0.5_e0.95_column.gate.speed-{label}.nc") as run:
             assert json.loads(run.attrs["scene"])["column"]["gate"] == {"mode": "lift", "speed": value}
+
+
+def test_a_study_survives_its_failures_and_make_study_says_so(tmp_path):
+    """Failures are data: a point whose geostatic stage cannot settle is written marked failed
+    (before its first output), collapse.nc has it as missing values with its reason, the figures
+    and report are written, status lists it as failed, and `make study` exits non-zero with the
+    summary line."""
+    name = "pytest_failures"
+    path = study_file(tmp_path, name, grid={"aspect_ratio": [0.5], "e0": [0.75]},
+                      variants=[{"name": "settles"}, {"name": "unsettled", "set": {"run.geostatic.max_time": 0.001}}])
+    r = subprocess.run(["make", "-o", ".venv/.installed", "study", f"STUDY_FILE={path}", f"WORKDIR={tmp_path}"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode != 0
+    assert f"study {name} ({tmp_path}/results/{name}): 1 of 2 done, 1 failed" in r.stdout, r.stdout[-2000:] + r.stderr[-2000:]
+    results = tmp_path / "results" / name
+    for f in ("collapse.nc", "report.html", "convergence.csv", "figures/pareto.png"):
+        assert (results / f).is_file(), f
+    with xr.open_dataset(results / "collapse.nc") as ds:
+        failed = ds.sel(variant="unsettled", aspect_ratio=0.5, e0=0.75)
+        assert str(failed.stop_reason.values) == "failed" and "did not come to rest" in str(failed.error.values)
+        assert np.isnan(float(failed.runout_final)) and np.isnan(failed.runout.values).all()
+        assert np.isfinite(float(ds.runout_final.sel(variant="settles", aspect_ratio=0.5, e0=0.75)))
+    assert not (ROOT / "results" / name).exists()
+
+
+def test_a_point_the_engine_refuses_stops_the_study_before_any_job(tmp_path):
+    """The study's pre-flight check builds every point's engine: a fixed time step above the stable
+    one at the initial state is refused with the point named before any job runs or any file is
+    written (it used to pass the check and die in its job)."""
+    name = "pytest_refused"
+    scene = {**TINY["scene"], "numerics": {"time_step": 0.001}}
+    path = study_file(tmp_path, name, scene=scene, grid={"aspect_ratio": [0.5], "e0": [0.75]})
+    r = snakemake("--cores", "1", "--configfile", str(path), workdir=tmp_path, check=False)
+    assert r.returncode != 0
+    assert "grid point a = 0.5, e0 = 0.75" in r.stdout + r.stderr and "not admissible" in r.stdout + r.stderr
+    assert not (tmp_path / "results").exists()

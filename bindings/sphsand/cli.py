@@ -15,33 +15,62 @@ import sys
 from pathlib import Path
 
 
-def _status(study_path: str, results: str | None) -> int:
+def _status(study_path: str, results: str | None, brief: bool = False) -> int:
+    """Where a study's runs stand (sphsand.status); exit 1 when a point failed."""
     from . import ConfigError
-    from .study import load_study, status
+    from .status import results_folder, status, summary
+    from .study import load_study
 
     try:
         study = load_study(study_path)
     except ConfigError as exc:
         print(f"sphsand: invalid study: {exc}", file=sys.stderr)
         return 2
-    rows = status(study, results or f"results/{study['name']}")
-    for r in rows:
-        if r["state"] == "done":
-            detail = (f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  runout {r['runout']:.3f}  "
-                      f"height {r['height']:.3f}  ({r['stop_reason']})")
+    folder = results_folder(study, study_path, results)
+    if not folder.is_dir():
+        print(f"sphsand: no results of study {study['name']} at {folder} (every point pending); "
+              "pass --results DIR where they are", file=sys.stderr)
+    rows = status(study, folder)
+    for r in rows if not brief else []:
+        if r["state"] in ("done", "failed"):
+            detail = f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  "
+            detail += (f"runout {r['runout']:.3f}  height {r['height']:.3f}  ({r['stop_reason']})"
+                       if r["state"] == "done" else r["error"])
             if "cpu_time" in r:
                 detail += (f"  cpu {r['cpu_time']:.0f} s of {r['piece_wall_time']:.0f} s"
                            f"{' (last piece)' if r['resumed'] else ''}")
-        elif r["state"] == "checkpointed":
-            detail = f"{r['steps']:>8} steps {r['wall_time']:>9.0f} s  at t = {r['time']:.3f} s"
+        elif r["state"] in ("checkpointed", "running"):
+            detail = (f"{r.get('steps', 0):>8} steps {r.get('wall_time', 0.0):>9.0f} s"
+                      + (f"  at t = {r['time']:.3f} s" if "time" in r else "")
+                      + f"  about {r['left']:.0f} s left (estimate)")
         else:
-            detail = ""
+            detail = f"about {r['estimate']:.0f} s (estimate)"
         print(f"{r['point']:<28} {r['state']:<13} {detail}".rstrip())
-    done = [r for r in rows if r["state"] == "done"]
-    started = [r for r in rows if r["state"] == "checkpointed"]
-    print(f"{len(done)} of {len(rows)} done ({sum(r['wall_time'] for r in done):.0f} s of run wall time), "
-          f"{len(started)} checkpointed ({sum(r['wall_time'] for r in started):.0f} s so far)")
-    return 0
+    print(f"study {study['name']} ({folder}): {summary(rows)}")
+    return 1 if any(r["state"] == "failed" for r in rows) else 0
+
+
+def _cost_lines(scene, sim) -> str:
+    """What `check` says a run will cost: particles, the first time step, the expected steps and
+    wall time on one thread (sphsand.cost, with the range measured runs fell in)."""
+    from . import cost
+
+    config = scene.config
+    run = config["run"]
+    lines = [f"# {sim.n_material} material particles ({scene.dimension}D), first time step {sim.dt:.3g} s, "
+             f"t_end {run['t_end']:g} s"]
+    if config.get("scene") in ("column", "channel"):
+        est = cost.estimate(config, float(config["numerics"]["cfl"]))
+        low, high = cost.MEASURED_OVER_ESTIMATE
+        threads = int(config["numerics"].get("threads", 0) or 1)
+        wall = cost.wall_seconds(est["core_seconds"], threads)
+        lines.append(f"# expected: about {est['steps']:,} steps to rest (measured runs: 0.82-1.15x), "
+                     f"{wall:.0f} s of wall time on {threads} thread(s) ({low * wall:.0f}-{high * wall:.0f} s: "
+                     "the range measured runs fell in; sphsand.cost)")
+    else:
+        lines.append(f"# at most about {run['t_end'] / sim.dt:,.0f} steps at the first time step "
+                     "(a custom scene has no cost model; it stops earlier at rest)")
+    return "\n".join(lines)
 
 
 def _template(args) -> int:
@@ -80,7 +109,6 @@ def _plot(args) -> int:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import xarray as xr
 
     from .plotting import plot_snapshot
     from .probes import PRIMARY_RUNOUT
@@ -89,7 +117,9 @@ def _plot(args) -> int:
         print(f"sphsand: invalid option: {args.record} does not exist", file=sys.stderr)
         return 2
     out = Path(args.out or Path(args.record).with_suffix(".png"))
-    with xr.open_dataset(args.record) as ds:
+    from .io import open_record
+
+    with open_record(args.record) as ds:
         if "runout" not in ds:
             print(f"sphsand: {args.record} has no runout series (a scene without a probe)", file=sys.stderr)
             return 2
@@ -114,7 +144,8 @@ EXIT_CODES = """exit status:
   0    the run finished (at rest or at run.t_end; the record says which)
   1    a guard stopped the run (the record is written, marked failed, with the reason)
   2    invalid scene or option (nothing is written)
-  143  terminated by SIGTERM (a checkpoint is written; the same command resumes from it)
+  130  stopped by Ctrl-C (SIGINT): a checkpoint is written; the same command resumes from it
+  143  terminated by SIGTERM: a checkpoint is written; the same command resumes from it
 A run killed outright (SIGKILL) resumes from its last periodic checkpoint."""
 
 
@@ -141,6 +172,8 @@ def _check_options(args) -> str | None:
             pass
     except OSError as exc:
         return f"--out {args.out}: cannot write in {existing} ({exc.strerror})"
+    if out.exists() and not args.overwrite:
+        return f"--out {args.out}: exists; allowed: a new path, or --overwrite to replace it"
     if out.exists() and not os.access(out, os.W_OK):
         return f"--out {args.out}: the existing file cannot be replaced"
     return None
@@ -157,7 +190,8 @@ def main(argv: list[str] | None = None) -> int:
                            formatter_class=argparse.RawDescriptionHelpFormatter,
                            description="Run a scene and write its NetCDF record, checkpointing as it goes.")
     p_run.add_argument("scene", help="scene YAML file")
-    p_run.add_argument("--out", required=True, help="NetCDF record to write (atomically)")
+    p_run.add_argument("--out", required=True, help="NetCDF record to write (atomically; missing folders are created)")
+    p_run.add_argument("--overwrite", action="store_true", help="replace an existing --out (refused without it)")
     p_run.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: scene / environment)")
     p_run.add_argument("--checkpoint", default=None,
                        help="checkpoint file (default: OUT.checkpoint.npz); resumed from when it matches the scene")
@@ -179,17 +213,20 @@ def main(argv: list[str] | None = None) -> int:
     p_plot = sub.add_parser("plot", help="a quick look at a record: runout and height against t/tc, the final deposit")
     p_plot.add_argument("record", help="NetCDF record of a run")
     p_plot.add_argument("--out", default=None, help="figure to write (default: the record's name with .png)")
-    p_status = sub.add_parser("status", help="where a study's runs stand: done, checkpointed or pending")
+    p_status = sub.add_parser("status", help="where a study's runs stand: done, failed, running, checkpointed or pending")
     p_status.add_argument("study", help="study YAML file")
-    p_status.add_argument("--results", default=None, help="the study's results folder (default: results/<name>)")
+    p_status.add_argument("--results", default=None, help="the study's results folder (default: results/<name> "
+                          "of the project the study file is in)")
+    p_status.add_argument("--brief", action="store_true", help="the summary line only")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.WARNING if getattr(args, "quiet", False) else logging.INFO,
                         format="%(asctime)s %(levelname)s %(message)s", stream=sys.stderr)
 
     from . import ConfigError, resolve, runner
+    from .simulation import Simulation
 
     if args.command == "status":
-        return _status(args.study, args.results)
+        return _status(args.study, args.results, args.brief)
     if args.command == "template":
         return _template(args)
     if args.command == "plot":
@@ -197,6 +234,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         scene = resolve(args.scene)
+        engine = Simulation(scene)  # every start-up check of a run, the engine's own included
     except ConfigError as exc:
         print(f"sphsand: invalid scene: {exc}", file=sys.stderr)
         return 2
@@ -209,7 +247,9 @@ def main(argv: list[str] | None = None) -> int:
         import json
 
         print(json.dumps(scene.config, indent=2, sort_keys=True))
+        print(_cost_lines(scene, engine), file=sys.stderr)
         return 0
+    del engine
     checkpoint = None if args.no_checkpoint else (args.checkpoint or f"{args.out}.checkpoint.npz")
     runner.terminate_on_sigterm()
     try:
@@ -218,12 +258,12 @@ def main(argv: list[str] | None = None) -> int:
                                            checkpoint_interval=args.checkpoint_interval)
     except runner.Terminated as exc:
         print(f"sphsand: {exc}; run again to resume from {checkpoint}", file=sys.stderr)
-        return 143
+        return 128 + exc.signum
     except ConfigError as exc:  # found when the engine is built (e.g. a fixed time step above the stable one)
         print(f"sphsand: invalid scene: {exc}", file=sys.stderr)
         return 2
     logging.getLogger("sphsand").info(
-        "%s: %s after %d steps, %.1f s wall", args.out, outcome.stop_reason, outcome.sim.steps, outcome.wall_time)
+        "%s: %s after %d steps, %.1f s wall", args.out, outcome.stop_reason, outcome.sim.steps if outcome.sim else 0, outcome.wall_time)
     if outcome.failed:
         print(f"sphsand: run failed: {outcome.error}", file=sys.stderr)
         return 1

@@ -14,16 +14,36 @@ from . import accuracy, io
 from .lube import lube_height, lube_runout
 from .plotting import free_surface
 from .probes import PRIMARY_RUNOUT, failure_line
-from .study import finest
+from .study import failures, finest
 
 #: the runout axis names its measure (sphsand.probes.PRIMARY_RUNOUT)
 RUNOUT_LABEL = f"(d - di)/di ({PRIMARY_RUNOUT})"
 
 
 def _grid(paths):
-    runs = [io.open_record(p) for p in paths]
-    runs = [r.isel(variant=0, drop=True) if "variant" in r.dims else r for r in runs]  # a ladder's rung
-    return runs, sorted({float(r.aspect_ratio.values[0]) for r in runs}), sorted({float(r.e0.values[0]) for r in runs})
+    runs = [io.open_record(p) for p in paths]  # run records: the grid point as scalar coordinates
+    return runs, sorted({float(r.aspect_ratio) for r in runs}), sorted({float(r.e0) for r in runs})
+
+
+def _not_drawn(ds) -> list[str]:
+    """The grid points a figure of collapse.nc leaves out: failed or missing (with members and
+    rungs, each point once)."""
+    shown = set()
+    for line in failures(ds):
+        shown.add(line.split(":")[0].split(", member")[0] + ": " + ("failed" if " failed" in line else "missing"))
+    return sorted(shown)
+
+
+def _say_not_drawn(fig, lines: list[str]) -> None:
+    """Writes under the figure which points it leaves out, and why."""
+    if lines:
+        text = "not drawn: " + "; ".join(lines[:8]) + (f"; and {len(lines) - 8} more" if len(lines) > 8 else "")
+        fig.text(0.01, 0.005, text, fontsize=7, color="firebrick", ha="left", va="bottom", wrap=True)
+        fig.subplots_adjust(bottom=0.16)
+
+
+def _failed_runs(runs) -> list[str]:
+    return sorted(f"a = {float(r.aspect_ratio):g}, e0 = {float(r.e0):g}: failed" for r in runs if int(r.attrs.get("failed", 0)))
 
 
 def fig11(paths, out):
@@ -61,13 +81,23 @@ def fig11(paths, out):
         ax.legend(frameon=False)
         ax.grid(alpha=0.3)
     fig.tight_layout()
+    _say_not_drawn(fig, _not_drawn(full))
     fig.savefig(out, dpi=110)
     plt.close(fig)
 
 
+#: at most this many aspect ratios in the time series figure (evenly picked from the grid's)
+TIME_SERIES_PANELS = 4
+
+
 def fig13_14(paths, out):
-    ds = finest(io.open_record(paths[0]))
-    shown = [a for a in (0.5, 1.5, 7.0) if a in ds.aspect_ratio.values] or list(ds.aspect_ratio.values[:3])
+    """Runout and height against t/tc (Yin et al. 2018, Figs. 13-14) for the study's own aspect
+    ratios (at most TIME_SERIES_PANELS of them, evenly picked, the extremes included)."""
+    full = io.open_record(paths[0])
+    ds = finest(full)
+    a_vals = [float(a) for a in ds.aspect_ratio.values]
+    picks = np.unique(np.round(np.linspace(0, len(a_vals) - 1, min(len(a_vals), TIME_SERIES_PANELS))).astype(int))
+    shown = [a_vals[k] for k in picks]
     fig, axes = plt.subplots(2, len(shown), figsize=(4.2 * len(shown), 6.5), squeeze=False)
     for k, a in enumerate(shown):
         for e0 in ds.e0.values:
@@ -80,6 +110,7 @@ def fig13_14(paths, out):
             ax.grid(alpha=0.3)
             ax.legend(frameon=False, fontsize=8)
     fig.tight_layout()
+    _say_not_drawn(fig, _not_drawn(full))
     fig.savefig(out, dpi=110)
     plt.close(fig)
 
@@ -88,11 +119,11 @@ def fig12(paths, out):
     runs, a_vals, e_vals = _grid(paths)
     fig, axes = plt.subplots(len(a_vals), 1, figsize=(9, 2.0 * len(a_vals)), squeeze=False)
     for r in runs:
-        a, e0 = float(r.aspect_ratio.values[0]), float(r.e0.values[0])
+        a, e0 = float(r.aspect_ratio), float(r.e0)
         ax = axes[a_vals.index(a), 0]
-        if "position" not in r:
+        if "position" not in r or int(r.attrs.get("failed", 0)):
             continue
-        pos = r.position.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        pos = r.position.isel(snapshot=-1).values
         di = json.loads(r.attrs["scene"]).get("column", {}).get("base_length", 0.1)
         xs, zs = free_surface(pos[:, 0], pos[:, -1], json.loads(r.attrs["scene"])["spacing"])
         ax.plot(xs / di, zs / di, label=f"e0 = {e0:g}")
@@ -100,6 +131,7 @@ def fig12(paths, out):
         ax.legend(frameon=False, fontsize=8)
     axes[-1, 0].set_xlabel("x/di")
     fig.tight_layout()
+    _say_not_drawn(fig, _failed_runs(runs))
     fig.savefig(out, dpi=110)
     plt.close(fig)
 
@@ -109,18 +141,19 @@ def fig10(paths, out):
     e_show = min(e_vals, key=lambda e: abs(e - 0.95))
     fig, axes = plt.subplots(len(a_vals), 1, figsize=(9, 2.2 * len(a_vals)), squeeze=False)
     for r in runs:
-        a, e0 = float(r.aspect_ratio.values[0]), float(r.e0.values[0])
-        if e0 != e_show or "position" not in r:
+        a, e0 = float(r.aspect_ratio), float(r.e0)
+        if e0 != e_show or "position" not in r or int(r.attrs.get("failed", 0)):
             continue
         ax = axes[a_vals.index(a), 0]
-        pos = r.position.isel(aspect_ratio=0, e0=0, snapshot=-1).values
-        eps = 100 * r.deviatoric_plastic_strain.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        pos = r.position.isel(snapshot=-1).values
+        eps = 100 * r.deviatoric_plastic_strain.isel(snapshot=-1).values
         sc = ax.scatter(pos[:, 0], pos[:, -1], c=eps, s=3, cmap="magma", vmin=0, vmax=np.percentile(eps, 95))
         ax.set_aspect("equal")
         ax.set(title=f"a = {a:g}, e0 = {e_show:g}", ylabel="z (m)")
         fig.colorbar(sc, ax=ax, label="eps_d^p (%)", shrink=0.8)
     axes[-1, 0].set_xlabel("x (m)")
     fig.tight_layout()
+    _say_not_drawn(fig, _failed_runs(runs))
     fig.savefig(out, dpi=110)
     plt.close(fig)
 
@@ -131,15 +164,15 @@ def fig5(paths, out):
     fixed wall whose deviatoric plastic strain exceeds 5 %, in the initial configuration."""
     runs, _, e_vals = _grid(paths)
     fig, ax = plt.subplots(figsize=(9, 3.8))
-    for r in sorted(runs, key=lambda r: float(r.e0.values[0])):
-        e0 = float(r.e0.values[0])
-        if "position" not in r:
+    for r in sorted(runs, key=lambda r: float(r.e0)):
+        e0 = float(r.e0)
+        if "position" not in r or int(r.attrs.get("failed", 0)):
             continue
         scene = json.loads(r.attrs["scene"])
         spacing = scene["spacing"]
-        first = r.position.isel(aspect_ratio=0, e0=0, snapshot=0).values
-        final = r.position.isel(aspect_ratio=0, e0=0, snapshot=-1).values
-        eps = r.deviatoric_plastic_strain.isel(aspect_ratio=0, e0=0, snapshot=-1).values
+        first = r.position.isel(snapshot=0).values
+        final = r.position.isel(snapshot=-1).values
+        eps = r.deviatoric_plastic_strain.isel(snapshot=-1).values
         xs, zs = free_surface(final[:, 0], final[:, -1], spacing)
         (line,) = ax.plot(xs, zs, label=f"e0 = {e0:g}: free surface")
         fronts, heights = failure_line(first, eps, spacing, 0.05)
@@ -148,5 +181,6 @@ def fig5(paths, out):
     ax.set(xlabel="x (m)", ylabel="z (m)", title="channel: final free surfaces and failure lines")
     ax.legend(frameon=False, fontsize=7, ncol=2)
     fig.tight_layout()
+    _say_not_drawn(fig, _failed_runs(runs))
     fig.savefig(out, dpi=110)
     plt.close(fig)

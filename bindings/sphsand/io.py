@@ -56,6 +56,14 @@ def write_json(payload, path: str | Path) -> Path:
     return Path(path)
 
 
+def write_text(text: str, path: str | Path) -> Path:
+    """Writes `text` to `path` atomically (UTF-8)."""
+    with atomic_target(path) as (fd, _):
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+    return Path(path)
+
+
 def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -71,7 +79,21 @@ def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
     return path
 
 
+#: the grid dimensions a study's run record had before 0.2.0 (one element each)
+GRID_DIMS = ("variant", "aspect_ratio", "e0")
+
+
+def as_run_record(ds: xr.Dataset) -> xr.Dataset:
+    """A run record in its one form: a study's run record written before 0.2.0 had one-element
+    `variant`, `aspect_ratio` and `e0` dimensions; they become scalar coordinates, as a study's
+    records carry them now. Any other dataset (a study's collapse.nc) is returned as it is."""
+    if not str(ds.attrs.get("title", "")).startswith("sphsand run"):
+        return ds
+    return ds.squeeze([d for d in GRID_DIMS if d in ds.dims and ds.sizes[d] == 1])
+
+
 def open_record(path: str | Path) -> xr.Dataset:
-    """Opens a run record fully loaded (the file is closed afterwards)."""
+    """Opens a record fully loaded (the file is closed afterwards); a run record in its one form
+    (:func:`as_run_record`), whether `sphsand run` or a study wrote it."""
     with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+        return as_run_record(ds.load())

@@ -25,9 +25,14 @@ def free_surface(x: np.ndarray, z: np.ndarray, spacing: float) -> tuple[np.ndarr
 
 
 def plot_snapshot(ds, index: int = -1, ax=None, field: str = "deviatoric_plastic_strain", vmax=None):
+    """Draws snapshot `index` of any run record (`sphsand run`'s or a study's), coloured by `field`."""
     import json
 
     import matplotlib.pyplot as plt
+
+    from .io import as_run_record
+
+    ds = as_run_record(ds)
 
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 3.5))
@@ -49,8 +54,13 @@ def plot_snapshot(ds, index: int = -1, ax=None, field: str = "deviatoric_plastic
 
 
 def export_vtk(ds, directory: str | Path, stem: str = "snapshot") -> Path:
-    """Writes <stem>_<k>.vtu per snapshot and <stem>.pvd; returns the .pvd path."""
+    """Writes <stem>_<k>.vtu per snapshot and <stem>.pvd (a ParaView time series) of any run
+    record (`sphsand run`'s or a study's); returns the .pvd path."""
     import meshio
+
+    from .io import as_run_record
+
+    ds = as_run_record(ds)
 
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)

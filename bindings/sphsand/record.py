@@ -52,19 +52,23 @@ def characteristic_time(scene) -> float:
 
 
 def build(outcome) -> xr.Dataset:
-    sim, scene = outcome.sim, outcome.sim.scene
+    """The record of a run's outcome (sphsand.runner.RunOutcome). A failed run's record has every
+    variable a finished one has that it could measure: the series up to the failure (none when it
+    failed before its first output) and the final values as NaN."""
+    sim, scene = outcome.sim, outcome.scene
     tc = characteristic_time(scene)
     t = np.asarray(outcome.series.t, dtype=float) / tc
     ds = xr.Dataset(coords={"t": ("t", t, {"units": "1", "long_name": "normalized time t/tc"})})
     for name, values in outcome.series.values.items():
         units, long_name = SERIES_META.get(name, ("1", name))
         ds[name] = ("t", np.asarray(values, dtype=float), {"units": units, "long_name": long_name})
-    for name in FINAL_SERIES:
-        if name in ds:
-            ds[f"{name}_final"] = ((), float(ds[name].values[-1]) if ds.sizes["t"] else np.nan,
-                                   {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
     probe = probes.for_scene(scene)
-    if isinstance(probe, probes.CollapseProbe) and "runout_final" in ds:
+    collapse = isinstance(probe, probes.CollapseProbe)
+    for name in FINAL_SERIES:
+        if name in ds or collapse:  # a collapse's record has them all, NaN where the run failed
+            final = float(ds[name].values[-1]) if name in ds and ds.sizes["t"] and not outcome.failed else np.nan
+            ds[f"{name}_final"] = ((), final, {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
+    if collapse:
         ds["runout_final"].attrs["comment"] = f"the primary measure: {probes.PRIMARY_RUNOUT}_final"
         ds["runout_thickness_final"].attrs["comment"] = f"h_c = {probe.front_thickness:g} m"
     ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
@@ -79,7 +83,7 @@ def build(outcome) -> xr.Dataset:
         dim = scene.dimension
         ds = ds.assign_coords(
             snapshot=("snapshot", np.arange(len(outcome.snapshots)), {"units": "1", "long_name": "snapshot index"}),
-            particle=("particle", np.arange(sim.n_material), {"units": "1", "long_name": "original particle index"}),
+            particle=("particle", np.arange(len(outcome.snapshots[0]["position"])), {"units": "1", "long_name": "original particle index"}),
             component=("component", ["x", "y", "z"][:dim - 1] + ["z" if dim == 3 else "y"], {"long_name": "vector component"}),
         )
         ds["snapshot_t"] = ("snapshot", np.array([s["time"] for s in outcome.snapshots]) / tc,
@@ -91,6 +95,7 @@ def build(outcome) -> xr.Dataset:
             dims = ("snapshot", "particle", "component") if data.ndim == 3 else ("snapshot", "particle")
             units, long_name = SNAPSHOT_META.get(name, ("1", name))
             ds[name] = (dims, data, {"units": units, "long_name": long_name})
+    steps = sim.steps if sim is not None else 0
     ds.attrs.update({
         "Conventions": "CF-1.8",
         "title": f"sphsand run: {scene.config.get('name', scene.config.get('scene', 'custom'))}",
@@ -100,15 +105,15 @@ def build(outcome) -> xr.Dataset:
         "engine_identity": _core.engine_identity,
         "scene": json.dumps(scene.config, sort_keys=True),
         "derived": json.dumps({k: v for k, v in scene.derived.items()}, sort_keys=True, default=float),
-        "threads": np.int32(sim.threads),
+        "threads": np.int32(sim.threads if sim is not None else 0),
         "wall_time": float(outcome.wall_time),
         "resumed": np.int32(getattr(outcome, "resumed", False)),
-        "steps": np.int32(sim.steps) if sim.steps < 2**31 else float(sim.steps),
-        "n_particles": np.int32(sim.n_material),
+        "steps": np.int32(steps) if steps < 2**31 else float(steps),
+        "n_particles": np.int32(scene.derived["n_particles"]),
         "stop_reason": outcome.stop_reason,
         "failed": np.int32(outcome.failed),
         "error": outcome.error,
         "geostatic": json.dumps(outcome.geostatic, sort_keys=True, default=float),
-        "model": sim.engine.model_name,
+        "model": sim.engine.model_name if sim is not None else scene.config["material"]["model"],
     })
     return ds

@@ -23,7 +23,8 @@ import numpy as np
 from . import _core
 from . import checkpoint as checkpoint_mod
 from . import probes as probes_mod
-from .simulation import Simulation
+from .resolve import ResolvedScene, resolve
+from .simulation import GeostaticError, InadmissibleStateError, Simulation
 
 log = logging.getLogger("sphsand")
 
@@ -41,7 +42,7 @@ class Series:
 
 @dataclass
 class RunOutcome:
-    sim: Simulation
+    sim: Simulation | None  #: None when the engine refused the initial state (failed, with no step)
     series: Series
     snapshots: list
     stop_reason: str
@@ -50,49 +51,24 @@ class RunOutcome:
     failed: bool = False
     error: str = ""
     resumed: bool = False
+    scene: ResolvedScene | None = None
 
-
-def _geostatic(sim: Simulation, spec: dict, progress) -> dict:
-    """Damped gravity stage on negative times, ending at t = 0 with zero velocities."""
-    z = sim.field("position")[:, -1]
-    height = max(float(z.max() - z.min()), sim.scene.config["spacing"])
-    c_mean = float(np.mean(sim.wave_speed))
-    # c_d = 2 zeta omega_1, omega_1 = pi c / (2 H): the lowest mode of a column on a rigid base
-    damping = 2.0 * spec["damping_ratio"] * math.pi * c_mean / (2.0 * height)
-    mass = float(np.sum(sim.mass))
-    g = float(np.linalg.norm(sim.scene.engine["gravity"]))
-    tol = spec["kinetic_tolerance"] * mass * g * height
-    period = 4.0 * height / max(c_mean, 1e-12)
-    sim.engine.set_clock(-spec["max_time"], sim.dt, 0.0, sim.steps)
-    sim.engine.set_damping(damping)
-    converged, ke = False, float("inf")
-    while sim.time < 0.0:
-        target = min(0.0, sim.time + 0.5 * period)
-        sim.advance(target, progress=progress, every=200)
-        ke = sim.kinetic_energy()
-        # at least two lowest-mode periods, then until the kinetic energy is small
-        if sim.time > -spec["max_time"] + 2 * period and ke < tol:
-            converged = True
-            break
-    elapsed = sim.time + spec["max_time"]
-    sim.engine.set_damping(float(sim.scene.config["numerics"]["damping"]))
-    sim.engine.zero_velocities()
-    sim.engine.set_clock(0.0, sim.dt, 0.0, sim.steps)
-    sim.engine.set_ledger({k: 0.0 for k in _core.ledger_terms})
-    return {"converged": converged, "duration": elapsed, "kinetic_energy": ke, "damping": damping,
-            "tolerance": tol, "steps": sim.steps}
-
-
-class GeostaticError(RuntimeError):
-    """The geostatic stage did not come to rest: the released state would not be in equilibrium."""
+    def __post_init__(self):
+        if self.scene is None and self.sim is not None:
+            self.scene = self.sim.scene
 
 
 class Terminated(Exception):
-    """Raised (from a SIGTERM handler, see :func:`terminate_on_sigterm`) to stop a run; the runner
-    writes a checkpoint of the current step before letting it propagate."""
+    """Raised (from the SIGTERM and SIGINT handler, see :func:`terminate_on_sigterm`) to stop a
+    run; the runner writes a checkpoint of the current step before letting it propagate.
+    `signum`: the signal (a command exits with 128 + signum)."""
+
+    def __init__(self, message: str, signum: int = 15):
+        super().__init__(message)
+        self.signum = signum
 
 
-_deferral = {"depth": 0, "pending": None}  # SIGTERM held back by sigterm_deferred (main thread only)
+_deferral = {"depth": 0, "pending": None}  # a signal held back by sigterm_deferred (main thread only)
 
 
 @contextlib.contextmanager
@@ -111,7 +87,7 @@ def sigterm_deferred():
     pending = _deferral["pending"]
     if pending is not None and _deferral["depth"] == 0:
         _deferral["pending"] = None
-        raise Terminated(pending)
+        raise Terminated(*pending)
 
 
 def _taken(snapshots: list, t: float) -> bool:
@@ -120,18 +96,19 @@ def _taken(snapshots: list, t: float) -> bool:
 
 
 def terminate_on_sigterm() -> None:
-    """Turns SIGTERM into :class:`Terminated` (checked by the engine between steps; held back
-    inside :func:`sigterm_deferred`)."""
+    """Turns SIGTERM and SIGINT (Ctrl-C) into :class:`Terminated` (checked by the engine between
+    steps; held back inside :func:`sigterm_deferred`): the run writes a checkpoint and stops."""
     import signal
 
     def handler(signum, frame):
-        message = f"terminated by signal {signum}"
+        message = f"terminated by {signal.Signals(signum).name}"
         if _deferral["depth"] > 0:
-            _deferral["pending"] = message
+            _deferral["pending"] = (message, signum)
             return
-        raise Terminated(message)
+        raise Terminated(message, signum)
 
     signal.signal(signal.SIGTERM, handler)
+    signal.signal(signal.SIGINT, handler)
 
 
 def log_progress(every_seconds: float = 60.0, label: str = "", scene=None):
@@ -152,7 +129,14 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     found at start is resumed from, giving the same bits as an uninterrupted run. The
     checkpoint is left in place: the caller removes it once the record is written."""
     start = wallclock.perf_counter()
-    sim = Simulation(scene, threads=threads)
+    scene = scene if isinstance(scene, ResolvedScene) else resolve(scene)
+    try:
+        sim = Simulation(scene, threads=threads)
+    except InadmissibleStateError as exc:  # refused before the first step: a failed run, recorded
+        log.error("run failed: %s", exc)
+        return RunOutcome(sim=None, scene=scene, series=Series(), snapshots=[], stop_reason="failed",
+                          wall_time=wallclock.perf_counter() - start, geostatic={}, failed=True,
+                          error=f"refused at start: {exc}")
     cfg = sim.scene.config
     run_cfg = cfg["run"]
     probe = probes_mod.for_scene(sim.scene)
@@ -178,7 +162,7 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     try:
         if not resumed:
             if "geostatic" in run_cfg:
-                geo = state["geostatic"] = _geostatic(sim, run_cfg["geostatic"], progress)
+                geo = state["geostatic"] = sim.settle(progress)
                 log.info("geostatic stage: %s", geo)
                 if not geo["converged"]:
                     raise GeostaticError(
@@ -237,14 +221,14 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
             save_checkpoint()
             log.warning("terminated at step %d, t = %.6g s: checkpoint %s written", sim.steps, sim.time, checkpoint)
         raise
-    except Exception as exc:  # guard errors and anything numerical: recorded, not lost
-        from . import _core
-
+    except Exception as exc:  # guard errors, anything numerical, any defect: recorded, not lost
+        failed, stop_reason = True, "failed"
         if isinstance(exc, (_core.GuardError, GeostaticError, FloatingPointError)):
-            failed, error, stop_reason = True, str(exc), "failed"
+            error = str(exc)
             log.error("run failed: %s", exc)
-        else:
-            raise
+        else:  # not a guard: a defect, recorded (with its traceback in the log) so the study goes on
+            error = f"internal error {type(exc).__name__}: {exc}"
+            log.exception("run failed with an internal error")
     if cfg["output"]["final_snapshot"] and not failed:
         snapshots.append(probes_mod.snapshot(sim))
     return RunOutcome(sim=sim, series=series, snapshots=snapshots, stop_reason=stop_reason,

@@ -149,17 +149,23 @@ def expand(raw: dict, material: dict) -> dict:
             f"({length} x {height} m); allowed: spacing <= {min(length, height) / 4:.4g}"
         )
     thickness = float(config.get("column", {}).get("slab_thickness", 0.05)) if dim == 3 else 0.0
+    # The walls reach past the corners and the domain past the walls by the dummy layers of the
+    # coarsest spacing the template allows (4 particles across), in metres: the scene it expands
+    # into does not depend on its spacing, so its custom form (`sphsand template --custom`) runs
+    # at any allowed spacing as the template does
     layers = 3
-    margin = layers * dx
+    coarsest = min(length, height) / 4.0
+    margin = layers * coarsest
     x_end = length * (1.0 + room)
     top = height * 1.5 + margin
-    lower2, upper2 = [-margin - dx, -margin - dx], [x_end + margin, top + 0.5 * height]
+    lower2, upper2 = [-margin - coarsest, -margin - coarsest], [x_end + margin, top + 0.5 * height]
     if dim == 2:
         body = {"box": {"lower": [0.0, 0.0], "upper": [length, height]}}
         domain = {"lower": lower2, "upper": upper2}
     else:
         body = {"box": {"lower": [0.0, 0.0, 0.0], "upper": [length, thickness, height]}}
-        domain = {"lower": [lower2[0], -margin - dx, lower2[1]], "upper": [upper2[0], thickness + margin + dx, upper2[1]]}
+        domain = {"lower": [lower2[0], -margin - coarsest, lower2[1]],
+                  "upper": [upper2[0], thickness + margin + coarsest, upper2[1]]}
 
     def span(x0, z0, x1, z1):
         if dim == 2:

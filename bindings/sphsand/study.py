@@ -20,10 +20,11 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import _core, __version__, accuracy, checkpoint, ensemble, io, probes, record, richardson, runner
+from . import _core, __version__, accuracy, cost, ensemble, io, probes, record, richardson, runner
 from .config import ConfigError, fill_defaults, model_schemas, read_yaml, validate
 from .materials import parameter_names
 from .resolve import resolve
+from .simulation import Simulation
 from .lube import lube_height, lube_runout
 
 
@@ -60,7 +61,7 @@ def grid_points(study: dict) -> dict:
 # the grid's own axes: a dotted key may not set them
 GRID_AXES = ("column.aspect_ratio", "channel.height", "material.parameters.initial_void_ratio")
 # the dimensions of a study's combined record; a grid point's own record carries each with one element
-GRID_DIMS = ("variant", "aspect_ratio", "e0")
+GRID_DIMS = io.GRID_DIMS
 
 
 def set_dotted(scene: dict, path: str, value) -> None:
@@ -188,44 +189,24 @@ def figure_points(study: dict) -> list:
     return sorted(p for p, (a, e0, v) in points.items() if v in keep)
 
 
-# The cost model of a grid point, fitted to the paper grid at 2 mm on sphsand 0.1.0 (24 columns,
-# one thread, AMD EPYC): the steps to rest grow as a^0.64 (40,000 at a = 0.5 to 255,000 at a = 9)
-# and with di / dx, and the engine did 0.86 x 10^6 particle-steps per second of one core on
-# whole columns. It orders the jobs (longest first) and sizes their cluster runtime.
-STEPS_AT_A1 = 62_000  # at di / dx = 50 and cfl = 0.2 (the steps scale as 1 / cfl)
-PARTICLE_STEPS_PER_CORE_SECOND = 0.86e6
-# A 3D particle-step costs about six 2D ones (four times the neighbours, dummy layers on four
-# sides of the slab): benchmarks/cost_3d.py, a = 1.5 at 10 mm, CPU time on one thread, three
-# interleaved rounds: 5.6 (4.4-8.1) times the 2D column's, with side walls 5.8
-PARTICLE_STEP_COST_3D = 6.0
-
-
 def estimated_core_seconds(study: dict, a: float, e0: float, variant: str | None = None) -> float:
-    """The estimated core-seconds of one grid point (see the cost model above)."""
+    """The estimated core-seconds of one grid point (sphsand.cost)."""
     scene = grid_scene(study, a, e0, variant)
-    dx = float(scene.get("spacing", 0.005))
     cfl = float(scene.get("numerics", {}).get("cfl", fill_defaults({})["numerics"]["cfl"]))
-    if scene.get("scene") == "channel":
-        ch = scene.get("channel", {})
-        length = float(ch.get("length", 0.2))
-        height = float(ch.get("height", a * length))
-        particles, base, aspect = length * height / dx ** 2, length, height / length
-    else:
-        di = float(scene.get("column", {}).get("base_length", 0.1))
-        particles, base, aspect = a * (di / dx) ** 2, di, a
-        if int(scene.get("dimension", 2)) == 3:
-            particles *= PARTICLE_STEP_COST_3D * float(scene["column"].get("slab_thickness", 0.05)) / dx
-    steps = STEPS_AT_A1 * aspect ** 0.64 * (base / dx) / 50.0 * (0.2 / cfl) * math.sqrt(base / 0.1)
-    return particles * steps / PARTICLE_STEPS_PER_CORE_SECOND
+    return cost.estimate(scene, cfl, a)["core_seconds"]
+
+
+def estimated_wall_seconds(study: dict, a: float, e0: float, variant: str | None = None) -> float:
+    """The estimated wall seconds of one grid point's job on the study's threads (sphsand.cost)."""
+    return cost.wall_seconds(estimated_core_seconds(study, a, e0, variant), int(study.get("threads", 1)))
 
 
 def runtime_minutes(study: dict, a: float, e0: float, variant: str | None = None) -> int:
-    """What a grid point's job asks of a cluster: the study's `runtime`, or three times the
-    cost model's estimate on the study's threads (at least 10 minutes)."""
+    """What a grid point's job asks of a cluster: the study's `runtime`, or the cost model's
+    (sphsand.cost.runtime_minutes: three times the estimate on the study's threads, at least 10)."""
     if "runtime" in study:
         return int(study["runtime"])
-    threads = max(1, int(study.get("threads", 1)))
-    return max(10, math.ceil(3.0 * estimated_core_seconds(study, a, e0, variant) / (60.0 * threads ** 0.9)))
+    return cost.runtime_minutes(estimated_core_seconds(study, a, e0, variant), int(study.get("threads", 1)))
 
 
 def job_priorities(study: dict) -> dict:
@@ -247,7 +228,9 @@ def job_priorities(study: dict) -> dict:
 
 def load_study(source, schema: str | Path | None = None) -> dict:
     """Validates a study (path or mapping) and every grid point's scene; returns it with defaults
-    filled. `schema`: the study schema file (default: the package's)."""
+    filled. `schema`: the study schema file (default: the package's). Every point is resolved and
+    its engine built, so a point the engine would refuse at start stops the study here, before
+    any job runs."""
     study = read_yaml(source, what="study") if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
     schema = study_schema(schema)
     validate(study, schema=schema, what="study")
@@ -292,8 +275,8 @@ def load_study(source, schema: str | Path | None = None) -> dict:
             raise ConfigError(f"study: variants[{v['name']}].aspect_ratio {extra} not in grid.aspect_ratio; "
                               f"allowed: {study['grid']['aspect_ratio']}")
     for label, (a, e0, variant) in grid_points(study).items():
-        try:
-            resolve(grid_scene(study, a, e0, variant))
+        try:  # every start-up check a run applies, the engine's own included (refused: an error now)
+            Simulation(resolve(grid_scene(study, a, e0, variant)))
         except ConfigError as exc:
             where = f"a = {a:g}, e0 = {e0:g}" + (f", variant {variant}" if variant else "")
             raise ConfigError(f"study {study['name']}: grid point {where}: {exc}") from None
@@ -308,10 +291,11 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
     scene = resolve(grid_scene(study, a, e0, variant))
     label = f"a = {a:g}, e0 = {e0:g}" + (f", {variant}" if variant else "")
 
-    def on_the_grid(ds: xr.Dataset) -> xr.Dataset:
-        ds = ds.expand_dims(aspect_ratio=[float(a)], e0=[float(e0)])
+    def on_the_grid(ds: xr.Dataset) -> xr.Dataset:  # an ordinary run record, the point as scalar coordinates
+        ds = ds.assign_coords(aspect_ratio=((), float(a), {"units": "1", "long_name": "initial aspect ratio hi/di"}),
+                              e0=((), float(e0), {"units": "1", "long_name": "initial void ratio"}))
         if variant is not None:
-            ds = ds.expand_dims(variant=[variant])
+            ds = ds.assign_coords(variant=((), variant, {"long_name": "numerics variant"}))
         ds.attrs["grid_point"] = point_label(a, e0, variant)
         return ds
 
@@ -320,10 +304,22 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
 
 
 def point_record(ds: xr.Dataset) -> xr.Dataset:
-    """A grid point's record (as `run_point` writes it, with one-element aspect_ratio, e0 and
-    variant dimensions) as a single run's record, those dimensions dropped; a single run's
-    record is returned as it is."""
-    return ds.squeeze([d for d in GRID_DIMS if d in ds.dims], drop=True)
+    """A grid point's record as a single run's record (sphsand.io.as_run_record: the one-element
+    grid dimensions of a record written before 0.2.0 become scalar coordinates)."""
+    return io.as_run_record(ds)
+
+
+def record_point(ds: xr.Dataset) -> tuple:
+    """(variant or None, a, e0) of a run record: a study's record's scalar coordinates; a
+    `sphsand run` record's from its scene (the template's aspect ratio, the initial void ratio)."""
+    if "aspect_ratio" in ds.coords and "e0" in ds.coords:
+        return (str(ds["variant"].values) if "variant" in ds.coords else None,
+                float(ds["aspect_ratio"]), float(ds["e0"]))
+    scene = json.loads(ds.attrs["scene"])
+    e0 = float(scene["material"]["parameters"]["initial_void_ratio"])
+    if scene.get("scene") == "channel":
+        return None, float(scene["channel"]["height"]) / float(scene["channel"]["length"]), e0
+    return None, float(scene["column"]["aspect_ratio"]), e0
 
 
 def point_paths(results: str | Path, label: str) -> dict[str, str]:
@@ -332,51 +328,6 @@ def point_paths(results: str | Path, label: str) -> dict[str, str]:
     values are the rules' wildcard patterns."""
     return {"record": f"{results}/runs/{label}.nc", "checkpoint": f"{results}/checkpoints/{label}.npz",
             "benchmark": f"{results}/benchmarks/{label}.tsv", "log": f"{results}/logs/{label}.log"}
-
-
-def _benchmark(path: Path) -> dict:
-    """CPU and wall seconds from a Snakemake benchmark file (columns `s` and `cpu_time`; its
-    last row), or nothing when there is none."""
-    if not path.is_file():
-        return {}
-    lines = path.read_text().strip().splitlines()
-    if len(lines) < 2:
-        return {}
-    row = dict(zip(lines[0].split("\t"), lines[-1].split("\t")))
-    try:
-        return {"cpu_time": float(row["cpu_time"]), "piece_wall_time": float(row["s"])}
-    except (KeyError, ValueError):
-        return {}
-
-
-def status(study: dict, results: str | Path) -> list[dict]:
-    """Where a study's runs stand, per grid point (in grid order): `done` with the record's
-    steps, wall time, runout and height; `checkpointed` with the simulated time, steps and wall
-    time of its checkpoint so far (the files are `point_paths`' under `results`); or `pending`. A
-    done point with a Snakemake benchmark file also gets `cpu_time` and `piece_wall_time`, the
-    CPU and wall seconds of the job that finished it, and `resumed` when that job was only the
-    last piece of a run resumed from a checkpoint: CPU below wall time means the job shared its
-    core, so its wall time is an upper bound."""
-    rows = []
-    for label in grid_points(study):
-        paths = point_paths(results, label)
-        row = {"point": label, "state": "pending"}
-        if Path(paths["record"]).is_file():
-            with xr.open_dataset(paths["record"]) as ds:
-                row.update(state="done", steps=int(ds.attrs["steps"]), wall_time=float(ds.attrs["wall_time"]),
-                           runout=float(np.asarray(ds.runout_final).ravel()[0]),
-                           height=float(np.asarray(ds.height_final).ravel()[0]),
-                           stop_reason=str(ds.attrs.get("stop_reason")))
-            row.update(_benchmark(Path(paths["benchmark"])))
-            if "piece_wall_time" in row:
-                row["resumed"] = row["piece_wall_time"] < row["wall_time"] - max(5.0, 0.02 * row["wall_time"])
-        else:
-            progress = checkpoint.peek(paths["checkpoint"])
-            if progress is not None:
-                row.update(state="checkpointed", time=progress["time"], steps=progress["steps"],
-                           wall_time=progress["wall_time"])
-        rows.append(row)
-    return rows
 
 
 def _series_on_grid(ds: xr.Dataset, name: str, t: np.ndarray) -> np.ndarray:
@@ -455,12 +406,10 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
     revision = np.full(shape, "", dtype=object)
     seen = set()
     for path in paths:
-        ds = io.open_record(path)
-        variant = str(ds["variant"].values[0]) if "variant" in ds.dims else None
-        a, e0 = float(ds["aspect_ratio"].values[0]), float(ds["e0"].values[0])
+        run = ds = io.open_record(path)
+        variant, a, e0 = record_point(ds)
         key = (v_vals.index(variant), a_vals.index(a), e_vals.index(e0))
         seen.add(key)
-        run = ds.isel(aspect_ratio=0, e0=0, **({"variant": 0} if variant is not None else {}))
         failed = int(ds.attrs["failed"])
         for name, arr in series.items():
             source = _series(run, name)
@@ -511,7 +460,7 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
                 "comment": "(value - converged) / converged from the convergence study of sphsand, interpolated in a "
                            "and di/dx (docs/validation.md); NaN where the study says nothing"})
     out_ds["runout_lube"] = ("aspect_ratio", [lube_runout(a) for a in a_vals],
-                             {"units": "1", "long_name": "Lube et al. (2005) runout: 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8)"})
+                             {"units": "1", "long_name": "Lube et al. (2005) runout: 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8), linear between"})
     out_ds["height_lube"] = ("aspect_ratio", [lube_height(a) for a in a_vals],
                              {"units": "1", "long_name": "Lube et al. (2005) height: a (a < 1.15), a^(2/5) (a > 1.15)"})
     out_ds["spacing"] = (dims2, meta_f["spacing"], {"units": "m", "long_name": "particle spacing"})

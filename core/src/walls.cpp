@@ -1,6 +1,7 @@
 // Wall geometry (see walls.hpp); the per-step fill lives with the integrator (simulation_walls.cpp).
 #include "sphsand/walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,11 +32,18 @@ Eigen::Matrix<Real, 3, 2> wall_tangents<3>(const Vec<3>& n) {
 template <int D>
 RowBlock<D> wall_dummy_positions(const WallSpec<D>& wall, Real dx) {
   const auto t = wall_tangents<D>(wall.normal);
-  std::array<long, 2> count{1, 1};
+  // Along each tangent the dummies sit where the scene's lattice has its particles, at
+  // (k + 1/2) dx in the scene's coordinates (a body whose box corners are multiples of dx, as the
+  // templates' are, continues into the wall unbroken), not counted from an end of the span: the
+  // dummies do not depend on how far the wall reaches past the material
+  std::array<long, 2> first{0, 0}, count{1, 1};
   for (int a = 0; a < D - 1; ++a) {
     const Real span = wall.upper[a] - wall.lower[a];
     if (span < 0) throw std::invalid_argument("wall '" + wall.name + "': upper < lower");
-    count[a] = static_cast<long>(std::floor(span / dx + 1e-9)) + 1;
+    const Real along = wall.point.dot(t.col(a));  // the span's origin in scene coordinates
+    first[a] = static_cast<long>(std::ceil((along + wall.lower[a]) / dx - 0.5 - 1e-9));
+    const long last = static_cast<long>(std::floor((along + wall.upper[a]) / dx - 0.5 + 1e-9));
+    count[a] = std::max(1L, last - first[a] + 1);
   }
   const long per_layer = count[0] * count[1];
   RowBlock<D> x(per_layer * wall.layers, D);
@@ -44,8 +52,8 @@ RowBlock<D> wall_dummy_positions(const WallSpec<D>& wall, Real dx) {
     const Vec<D> base = wall.point - (layer + 0.5) * dx * wall.normal;
     for (long b = 0; b < count[1]; ++b)
       for (long a = 0; a < count[0]; ++a) {
-        Vec<D> p = base + (wall.lower[0] + a * dx) * t.col(0);
-        if constexpr (D == 3) p += (wall.lower[1] + b * dx) * t.col(1);
+        Vec<D> p = base + ((first[0] + a + 0.5) * dx - wall.point.dot(t.col(0))) * t.col(0);
+        if constexpr (D == 3) p += ((first[1] + b + 0.5) * dx - wall.point.dot(t.col(1))) * t.col(1);
         x.row(row++) = p.transpose();
       }
   }

@@ -4,7 +4,8 @@ rule combine:
     input:
         RUNS,
     output:
-        report(f"{RESULTS}/collapse.nc", category="Data", caption="../report/collapse.rst"),
+        report(f"{RESULTS}/collapse.nc", category="Data", subcategory="The grid", caption="../report/collapse.rst"),
+        landing=f"{RESULTS}/landing.rst",
     log:
         f"{RESULTS}/logs/combine.log",
     script:
@@ -15,7 +16,7 @@ rule lube_table:
     input:
         f"{RESULTS}/collapse.nc",
     output:
-        report(f"{RESULTS}/lube_deviation.csv", category="Tables", caption="../report/lube_table.rst"),
+        report(f"{RESULTS}/lube_deviation.csv", category="Tables", subcategory="Against Lube et al. (2005)", caption="../report/lube_table.rst"),
     log:
         f"{RESULTS}/logs/lube_table.log",
     script:
@@ -28,8 +29,8 @@ rule convergence:
     input:
         f"{RESULTS}/collapse.nc",
     output:
-        table=report(f"{RESULTS}/convergence.csv", category="Tables", caption="../report/convergence.rst"),
-        figure=report(f"{RESULTS}/figures/pareto.png", category="Figures", caption="../report/pareto.rst"),
+        table=report(f"{RESULTS}/convergence.csv", category="Tables", subcategory="Speed and accuracy", caption="../report/convergence.rst"),
+        figure=report(f"{RESULTS}/figures/pareto.png", category="Figures", subcategory="Speed and accuracy", caption="../report/pareto.rst"),
     log:
         f"{RESULTS}/logs/convergence.log",
     script:
@@ -42,8 +43,8 @@ rule paper_claims:
     input:
         f"{RESULTS}/collapse.nc",
     output:
-        claims=report(f"{RESULTS}/paper_claims.csv", category="Tables", caption="../report/paper_claims.rst"),
-        measures=report(f"{RESULTS}/column_measures.csv", category="Tables", caption="../report/column_measures.rst"),
+        claims=report(f"{RESULTS}/paper_claims.csv", category="Tables", subcategory="The paper's claims", caption="../report/paper_claims.rst"),
+        measures=report(f"{RESULTS}/column_measures.csv", category="Tables", subcategory="The paper's claims", caption="../report/column_measures.rst"),
     log:
         f"{RESULTS}/logs/paper_claims.log",
     script:

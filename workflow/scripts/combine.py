@@ -1,6 +1,8 @@
-"""Snakemake job: combine the per-run records; report failed grid points with their reason."""
+"""Snakemake job: combine the per-run records; report failed grid points with their reason;
+write the report's landing page."""
 import logging
 
+from sphsand import io, landing
 from sphsand.study import combine, failures, load_study
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821
@@ -10,3 +12,4 @@ ds = combine(snakemake.input, snakemake.output[0], study)  # noqa: F821
 for line in failures(ds):
     logging.error("failed grid point: %s", line)
     print(f"sphsand study {study['name']}: failed grid point {line}")
+io.write_text(landing.text(study, ds, failures(ds)), snakemake.output.landing)  # noqa: F821

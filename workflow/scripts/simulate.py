@@ -10,7 +10,7 @@ from sphsand.study import grid_points, load_study  # noqa: E402
 
 study = load_study(snakemake.config)  # noqa: F821
 a, e0, variant = grid_points(study)[snakemake.wildcards.point]  # noqa: F821
-# A job killed by SIGTERM (cluster time limit, Ctrl-C of snakemake) writes a checkpoint of its
+# A job stopped by SIGTERM (cluster time limit, Ctrl-C of snakemake) or SIGINT writes a checkpoint of its
 # current step; a SIGKILLed one keeps its last periodic one. The rerun (snakemake reruns
 # incomplete jobs) resumes from it; it is removed once the record is written.
 runner.terminate_on_sigterm()
@@ -20,7 +20,7 @@ try:
 except runner.Terminated as exc:
     logging.error("grid point %s: %s; checkpoint %s kept for the rerun", snakemake.wildcards.point, exc,  # noqa: F821
                   snakemake.params.checkpoint)  # noqa: F821
-    raise SystemExit(143) from None
+    raise SystemExit(128 + exc.signum) from None
 logging.info("%s: %s after %s steps, %.1f s wall", snakemake.wildcards.point, ds.attrs["stop_reason"],  # noqa: F821
              ds.attrs["steps"], ds.attrs["wall_time"])
 if ds.attrs["failed"]:

@@ -76,8 +76,9 @@ struct WallSpec {
 template <int D>
 Eigen::Matrix<Real, D, D - 1> wall_tangents(const Vec<D>& n);
 
-/// Dummy particle positions of one wall: layer k at depth (k + 1/2) dx behind the plane,
-/// lattice points every dx along the tangents within [lower, upper].
+/// Dummy particle positions of one wall: layer k at depth (k + 1/2) dx behind the plane; along
+/// the tangents at the scene lattice's points, (k + 1/2) dx in scene coordinates, within
+/// [lower, upper] (at least one row).
 template <int D>
 RowBlock<D> wall_dummy_positions(const WallSpec<D>& wall, Real dx);
 
