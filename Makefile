@@ -6,7 +6,7 @@ STUDY   ?= quick
 CORES   ?= 2
 SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not -name '*.pyc' 2>/dev/null)
 
-.PHONY: install dev test test-slow test-unit study notebook bench bench-whole bench-peer clean
+.PHONY: install dev test test-slow test-unit test-cluster study study-slurm notebook bench bench-whole bench-peer clean
 
 install: $(VENV)/.installed
 
@@ -47,6 +47,19 @@ study: install
 	if [ -f $(WORKDIR)/results/$$name/collapse.nc ]; then \
 	  $$sm --cores 1 --report results/$$name/report.html || rc=1; fi; \
 	$(VENV)/bin/sphsand status $(STUDY_FILE) --results $(WORKDIR)/results/$$name --brief || rc=1; exit $$rc
+
+# the study on a SLURM cluster (profiles/slurm): SLURM's own logs in results/<name>/slurm
+SLURM_ARGS ?=
+study-slurm: install
+	@name=$$($(PY) -c "import sys, yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" $(STUDY_FILE)) || exit 2; \
+	$(VENV)/bin/snakemake --profile profiles/slurm --configfile $(abspath $(STUDY_FILE)) \
+	  --slurm-logdir results/$$name/slurm $(SLURM_ARGS); rc=$$?; \
+	$(VENV)/bin/sphsand status $(STUDY_FILE) --results results/$$name --brief || rc=1; exit $$rc
+
+# the study through a real one-node SLURM cluster on this machine (Debian's packages, installed
+# when missing; tests/cluster/slurm_one_node.sh): under 5 minutes on 2 cores
+test-cluster: install
+	bash tests/cluster/slurm_one_node.sh $(PY) -m pytest -q --cluster -m cluster tests/test_cluster.py
 
 # the example notebook in JupyterLab, installed into the venv on first use; it opens
 # results/$(STUDY)/collapse.nc (make study first)

@@ -256,3 +256,28 @@ def test_a_custom_form_run_at_another_spacing_is_the_template_at_that_spacing(tm
     assert len(x) > 0
     offsets = np.abs(np.round(x / 0.00625 - 0.5) - (x / 0.00625 - 0.5))
     assert offsets.max() < 1e-6
+
+
+def test_particles_for_paraview_at_an_interval_and_from_a_record(tmp_path):
+    """output.particles_interval: a snapshot every interval from the release, and beside the
+    record a VTU file per snapshot with a .pvd series whose times are the snapshots'; `sphsand
+    export RUN.nc --vtk DIR` writes the same from an existing record."""
+    import xml.etree.ElementTree as ElementTree
+
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump({**small_collapse(t_end=0.02), "output": {"particles_interval": 0.005}}))
+    out = tmp_path / "run.nc"
+    r = subprocess.run([sys.executable, "-m", "sphsand", "run", str(scene), "--out", str(out), "--quiet"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    ds = io.open_record(out)
+    times = ds.snapshot_t.values * float(ds.tc)
+    np.testing.assert_allclose(times[:5], [0.0, 0.005, 0.01, 0.015, 0.02], atol=1e-12)
+    pvd = tmp_path / "run_particles" / "run.pvd"
+    steps = [float(d.get("timestep")) for d in ElementTree.parse(pvd).getroot().iter("DataSet")]
+    assert len(steps) == ds.sizes["snapshot"] and len(list(pvd.parent.glob("*.vtu"))) == len(steps)
+    np.testing.assert_allclose(steps, times, rtol=1e-8)
+    r = subprocess.run([sys.executable, "-m", "sphsand", "export", str(out), "--vtk", str(tmp_path / "again")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in (tmp_path / "again").iterdir()) == sorted(p.name for p in pvd.parent.iterdir())

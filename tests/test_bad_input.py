@@ -170,3 +170,18 @@ def test_a_study_refuses_what_it_would_silently_ignore(scene, words):
         load_study({**STUDY, "scene": scene})
     for word in words:
         assert word in str(info.value)
+
+
+def test_check_applies_the_runs_start_up_checks_and_states_the_cost(tmp_path):
+    """`sphsand check` refuses what `run` would refuse at start (a fixed time step above the
+    stable one at the initial state: it used to pass check and fail in run), and for a scene it
+    accepts prints the particles, the first time step and the expected steps and wall time."""
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump({**COLUMN, "numerics": {"time_step": 0.001}}))
+    r = subprocess.run([sys.executable, "-m", "sphsand", "check", str(scene)], capture_output=True, text=True)
+    assert r.returncode == 2 and "not admissible" in r.stderr and "time_step" in r.stderr
+    scene.write_text(yaml.safe_dump(COLUMN))
+    r = subprocess.run([sys.executable, "-m", "sphsand", "check", str(scene)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "material particles" in r.stderr and "first time step" in r.stderr
+    assert "steps to rest" in r.stderr and "s of wall time on 1 thread" in r.stderr

@@ -63,6 +63,10 @@ def test_tiny_study_end_to_end(tiny_result):
     assert len(list((tiny_result / "benchmarks").glob("*.tsv"))) == 4
     html = (tiny_result / "report.html").read_text()
     assert "fig11_final_runout_height.png" in html and "paper_claims.csv" in html
+    # a report with categories and subcategories, and a landing page that states the study
+    for words in ('"Final state"', '"In time"', "The paper", "Failed and missing points", "sphsand study pytest_tiny",
+                  "spacing: 12.5 mm"):
+        assert words in html, words
     claims = pd.read_csv(tiny_result / "paper_claims.csv")
     assert len(claims) == 11 and set(claims.columns) >= {"claim", "criterion", "measured", "met", "of", "holds"}
 
@@ -415,3 +419,32 @@ def test_a_point_the_engine_refuses_stops_the_study_before_any_job(tmp_path):
     assert r.returncode != 0
     assert "grid point a = 0.5, e0 = 0.75" in r.stdout + r.stderr and "not admissible" in r.stdout + r.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_the_time_series_figure_follows_the_studys_own_grid(tmp_path, monkeypatch):
+    """Fig. 13-14 draws the study's aspect ratios (a study over a = 2 used to get the paper's
+    0.5 / 1.5 / 7 or nothing), at most four evenly picked with both ends, and says under the
+    figure which points failed."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from sphsand import figures
+
+    t = np.linspace(0, 4, 9)
+    a_vals, e_vals = [2.0, 3.0, 4.0, 5.0, 6.0], [0.75, 0.95]
+    shape = (len(a_vals), len(e_vals))
+    reason = np.full(shape, "rest", dtype=object)
+    reason[0, 1] = "failed"
+    ds = xr.Dataset({"runout": (("aspect_ratio", "e0", "t"), np.ones(shape + (t.size,))),
+                     "height": (("aspect_ratio", "e0", "t"), np.ones(shape + (t.size,))),
+                     "stop_reason": (("aspect_ratio", "e0"), reason.astype(str)),
+                     "error": (("aspect_ratio", "e0"), np.full(shape, "a guard").astype(str))},
+                    coords={"aspect_ratio": a_vals, "e0": e_vals, "t": t})
+    ds.to_netcdf(tmp_path / "collapse.nc")
+    drawn = {}
+    monkeypatch.setattr(figures.plt, "close", lambda fig: drawn.setdefault("fig", fig))
+    figures.fig13_14([tmp_path / "collapse.nc"], tmp_path / "fig.png")
+    titles = [ax.get_title() for ax in drawn["fig"].axes if ax.get_title()]
+    assert titles == ["a = 2", "a = 3", "a = 5", "a = 6"] or titles == ["a = 2", "a = 4", "a = 5", "a = 6"], titles
+    notes = " ".join(t.get_text() for t in drawn["fig"].texts)
+    assert "not drawn: a = 2, e0 = 0.95: failed" in notes

@@ -4,6 +4,7 @@
     sphsand check SCENE.yaml
     sphsand template column [--aspect-ratio 2] [--spacing 0.005] [--e0 0.85] [--custom]
     sphsand plot run.nc [--out run.png]
+    sphsand export run.nc --vtk DIR
     sphsand status STUDY.yaml
 """
 
@@ -140,6 +141,27 @@ def _plot(args) -> int:
     return 0
 
 
+def _export(args) -> int:
+    """A record's snapshots for ParaView: a VTU file per snapshot and a .pvd time series."""
+    from .io import open_record
+    from .plotting import export_vtk
+
+    if not Path(args.record).is_file():
+        print(f"sphsand: invalid option: {args.record} does not exist", file=sys.stderr)
+        return 2
+    ds = open_record(args.record)
+    if "snapshot" not in ds.dims:
+        print(f"sphsand: {args.record} has no snapshots (output.snapshots, output.final_snapshot or "
+              "output.particles_interval write them)", file=sys.stderr)
+        return 2
+    try:
+        print(export_vtk(ds, args.vtk, stem=Path(args.record).stem))
+    except ImportError:
+        print("sphsand: VTU files need meshio: install sphsand[vtk] (pip install meshio)", file=sys.stderr)
+        return 2
+    return 0
+
+
 EXIT_CODES = """exit status:
   0    the run finished (at rest or at run.t_end; the record says which)
   1    a guard stopped the run (the record is written, marked failed, with the reason)
@@ -213,6 +235,9 @@ def main(argv: list[str] | None = None) -> int:
     p_plot = sub.add_parser("plot", help="a quick look at a record: runout and height against t/tc, the final deposit")
     p_plot.add_argument("record", help="NetCDF record of a run")
     p_plot.add_argument("--out", default=None, help="figure to write (default: the record's name with .png)")
+    p_export = sub.add_parser("export", help="a record's snapshots for ParaView (VTU files and a .pvd series)")
+    p_export.add_argument("record", help="NetCDF record of a run (`sphsand run`'s or a study's)")
+    p_export.add_argument("--vtk", required=True, help="folder to write (replaced whole if it exists)")
     p_status = sub.add_parser("status", help="where a study's runs stand: done, failed, running, checkpointed or pending")
     p_status.add_argument("study", help="study YAML file")
     p_status.add_argument("--results", default=None, help="the study's results folder (default: results/<name> "
@@ -231,6 +256,8 @@ def main(argv: list[str] | None = None) -> int:
         return _template(args)
     if args.command == "plot":
         return _plot(args)
+    if args.command == "export":
+        return _export(args)
 
     try:
         scene = resolve(args.scene)

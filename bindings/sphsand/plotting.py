@@ -55,15 +55,36 @@ def plot_snapshot(ds, index: int = -1, ax=None, field: str = "deviatoric_plastic
 
 def export_vtk(ds, directory: str | Path, stem: str = "snapshot") -> Path:
     """Writes <stem>_<k>.vtu per snapshot and <stem>.pvd (a ParaView time series) of any run
-    record (`sphsand run`'s or a study's); returns the .pvd path."""
+    record (`sphsand run`'s or a study's) into `directory`, which appears whole or not at all
+    (written beside it and renamed; an existing one is replaced); returns the .pvd path. Point
+    data: velocity, p, q, void_ratio, deviatoric_plastic_strain (those the record has)."""
+    import shutil
+    import tempfile
+
     import meshio
 
     from .io import as_run_record
 
     ds = as_run_record(ds)
+    target = Path(directory)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    directory = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+    try:
+        pvd = _write_vtu_series(ds, directory, stem, meshio)
+        if target.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old.", dir=target.parent))
+            target.rename(old / target.name)
+            directory.rename(target)
+            shutil.rmtree(old)
+        else:
+            directory.rename(target)
+    except BaseException:
+        shutil.rmtree(directory, ignore_errors=True)
+        raise
+    return target / pvd.name
 
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
+
+def _write_vtu_series(ds, directory: Path, stem: str, meshio) -> Path:
     collection = ElementTree.Element("VTKFile", type="Collection", version="0.1")
     files = ElementTree.SubElement(collection, "Collection")
     tc = float(ds["tc"])

@@ -17,12 +17,14 @@ import logging
 import math
 import time as wallclock
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from . import _core
 from . import checkpoint as checkpoint_mod
 from . import probes as probes_mod
+from .config import ConfigError
 from .resolve import ResolvedScene, resolve
 from .simulation import GeostaticError, InadmissibleStateError, Simulation
 
@@ -118,6 +120,17 @@ def log_progress(every_seconds: float = 60.0, label: str = "", scene=None):
     return LogLines(every_seconds, label, scene)
 
 
+def snapshot_times(config: dict) -> list[float]:
+    """The snapshot times after the release (s, in (0, t_end]): output.snapshots, and every
+    output.particles_interval when set."""
+    t_end = config["run"]["t_end"]
+    times = {float(t) for t in config["output"]["snapshots"] if 0.0 < t <= t_end}
+    interval = config["output"].get("particles_interval")
+    if interval:
+        times |= {k * interval for k in range(1, int(math.floor(t_end / interval + 1e-9)) + 1)}
+    return sorted(times)
+
+
 def run(scene, progress=None, threads: int | None = None, checkpoint=None,
         checkpoint_interval: float | None = None) -> RunOutcome:
     """Runs a scene (path, mapping or ResolvedScene) to rest or t_end. Never raises for a
@@ -150,7 +163,7 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     series = Series(state["series_t"], state["series"])
     snapshots = state["snapshots"]
     t_end, dt_out = run_cfg["t_end"], run_cfg["output_interval"]
-    snap_times = sorted(t for t in cfg["output"]["snapshots"] if 0.0 < t <= t_end)
+    snap_times = snapshot_times(cfg)
     rest = run_cfg.get("rest")
     last_checkpoint = wallclock.perf_counter()
 
@@ -174,7 +187,7 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
             series.add(0.0, **values)
             if hasattr(progress, "sample"):
                 progress.sample({"t": sim.time, **values})
-            if 0.0 in cfg["output"]["snapshots"]:
+            if 0.0 in cfg["output"]["snapshots"] or cfg["output"].get("particles_interval"):
                 snapshots.append(probes_mod.snapshot(sim))
             state["release_pe"] = series.values["potential_energy"][0]
         release_pe = state["release_pe"]
@@ -236,6 +249,12 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
                       geostatic=state["geostatic"], failed=failed, error=error, resumed=resumed)
 
 
+def particles_folder(out) -> Path:
+    """Where a run's particles for ParaView go: RUN_particles/ beside the record RUN.nc."""
+    out = Path(out)
+    return out.with_name(f"{out.stem}_particles")
+
+
 def run_and_record(scene, out=None, progress=None, threads: int | None = None, checkpoint=None,
                    checkpoint_interval: float | None = None, decorate=None):
     """The one sequence from a scene to its record: run (resuming from a matching `checkpoint`),
@@ -245,6 +264,13 @@ def run_and_record(scene, out=None, progress=None, threads: int | None = None, c
     when the run raises (a terminated run keeps its checkpoint)."""
     from . import io, record
 
+    scene = scene if isinstance(scene, ResolvedScene) else resolve(scene)
+    if scene.config["output"].get("particles_interval") and out is not None:
+        try:
+            import meshio  # noqa: F401
+        except ImportError:
+            raise ConfigError("scene: output.particles_interval writes VTU files, which need meshio; allowed: "
+                              "install sphsand[vtk] (pip install meshio), or no particles_interval") from None
     outcome = run(scene, progress=progress, threads=threads, checkpoint=checkpoint,
                   checkpoint_interval=checkpoint_interval)
     ds = record.build(outcome)
@@ -252,6 +278,10 @@ def run_and_record(scene, out=None, progress=None, threads: int | None = None, c
         ds = decorate(ds)
     if out is not None:
         io.write_netcdf(ds, out)
+        if outcome.scene.config["output"].get("particles_interval") and "snapshot" in ds.dims:
+            from .plotting import export_vtk
+
+            export_vtk(ds, particles_folder(out), stem=Path(out).stem)
     if checkpoint is not None:
         io.remove_with_temporaries(checkpoint)  # with a temporary file a SIGKILL cut short
     return outcome, ds

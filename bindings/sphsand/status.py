@@ -2,7 +2,8 @@
 
 A grid point is `done` (its record exists and the run finished), `failed` (its record exists,
 marked failed with the reason), `running` (no record, its job's log written to within the last
-`RUNNING_WITHIN` seconds: a running job logs a progress line every minute), `checkpointed` (no
+`RUNNING_WITHIN` seconds and not ending with the job's termination: a running job logs a
+progress line every minute), `checkpointed` (no
 record, a checkpoint of a stopped job), or `pending`. Time spent comes from the record or the
 checkpoint; the time left of a point not done is the cost model's estimate minus what it spent
 (sphsand.cost), marked as an estimate.
@@ -50,6 +51,13 @@ def _benchmark(path: Path) -> dict:
         return {}
 
 
+def _ended(log: Path) -> bool:
+    """Whether a job's log ends with its job stopping (terminated with its checkpoint kept: a
+    time limit, SIGTERM or Ctrl-C), so that a log written to just now is not a running job."""
+    lines = log.read_text(errors="replace").strip().splitlines()
+    return bool(lines) and "kept for the rerun" in lines[-1]
+
+
 def _final(ds: xr.Dataset, name: str) -> float:
     return float(np.asarray(ds[name]).ravel()[0]) if name in ds else float("nan")
 
@@ -86,7 +94,7 @@ def status(study: dict, results: str | Path, now: float | None = None) -> list[d
             row.update(state="checkpointed", time=progress["time"], steps=progress["steps"],
                        wall_time=progress["wall_time"])
         log = Path(paths["log"])
-        if log.is_file() and now - log.stat().st_mtime < RUNNING_WITHIN:
+        if log.is_file() and now - log.stat().st_mtime < RUNNING_WITHIN and not _ended(log):
             row["state"] = "running"
             row.setdefault("wall_time", max(0.0, log.stat().st_mtime - log.stat().st_ctime))
         row["left"] = max(0.0, row["estimate"] - row.get("wall_time", 0.0))

@@ -1,5 +1,6 @@
 """Snakemake job: one grid point -> its NetCDF record (atomic; marked failed on a guard)."""
 import logging
+import os
 
 from sphsand.study import run_point
 
@@ -9,6 +10,9 @@ from sphsand import runner  # noqa: E402
 from sphsand.study import grid_points, load_study  # noqa: E402
 
 study = load_study(snakemake.config)  # noqa: F821
+if "SLURM_JOB_ID" in os.environ:  # what the scheduler gave the job, for its log (and the cluster test)
+    logging.info("SLURM job %s: %s CPUs per task, time limit from the job's runtime; %d threads for the run",
+                 os.environ["SLURM_JOB_ID"], os.environ.get("SLURM_CPUS_PER_TASK", "?"), snakemake.threads)  # noqa: F821
 a, e0, variant = grid_points(study)[snakemake.wildcards.point]  # noqa: F821
 # A job stopped by SIGTERM (cluster time limit, Ctrl-C of snakemake) or SIGINT writes a checkpoint of its
 # current step; a SIGKILLed one keeps its last periodic one. The rerun (snakemake reruns

@@ -271,4 +271,5 @@ $defs:
     properties:
       snapshots: {unit: "s", type: array, items: {type: number, minimum: 0}, default: [], description: "snapshot times (s, after release)"}
       final_snapshot: {type: boolean, default: true, description: "add the final state to the snapshots"}
+      particles_interval: {unit: "s", type: number, exclusiveMinimum: 0, description: "a snapshot every this many seconds from the release (t = 0 included), and with `sphsand run --out RUN.nc` the particles for ParaView: a VTU file per snapshot and a .pvd time series in RUN_particles/ (docs/outputs.md); default: none"}
       front_thickness: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 10, description: "h_c of the runout measures `runout_thickness` (the farthest point where the deposit is at least h_c thick) and `runout_extrapolated` (its surface between h_c and 2 h_c continued to zero thickness) (m); default 0.015 (docs/outputs.md: resolved by at least three particles at 5 mm and finer)"}
