@@ -32,7 +32,7 @@ test-slow: install
 
 # the unit tier alone (tests/conftest.py): under a minute
 test-unit: install
-	$(PY) -m pytest -q -m unit
+	$(PY) -m pytest -q -m "unit and not physics and not workflow"
 
 # the default study end to end: every grid point, collapse.nc, figures, report.html
 # A failed point is data: the report is written whenever collapse.nc is, and the target then

@@ -8,28 +8,24 @@ def pytest_addoption(parser):
                      help="run tests marked cluster (make test-cluster: a one-node SLURM cluster)")
 
 
-# The tiers (markers; `make test` runs them all, `make test-unit` the first in under a minute):
+# The tiers (markers; `make test` runs them all, `make test-unit` the first in under a minute; a
+# test that carries another tier's marker itself is left out of `make test-unit`):
 #   unit      the parts alone: kernels, neighbours, operators, the SIMSAND point update, input
 #             checking, the extrapolation; seconds each
 #   physics   whole simulations checked against the physics (walls, bases, collapses, energy,
 #             threads, restarts)
-#   workflow  the Snakemake pipeline, the figures and the notebook
-# A module's tier is set here; a test may carry another tier's marker itself.
-TIERS = {
-    "unit": ("test_kernels", "test_neighbours", "test_operators", "test_config_errors", "test_bad_input",
-             "test_simsand", "test_richardson", "test_models", "test_paper_claims"),
-    "physics": ("test_base", "test_coulomb_wall", "test_conservation", "test_elastic_physics", "test_extremes",
-                "test_faults", "test_neighbour_skin", "test_scenes", "test_custom_scenes", "test_threads", "test_api"),
-    "workflow": ("test_workflow", "test_figures", "test_cluster"),
-}
-TIER_OF = {module: tier for tier, modules in TIERS.items() for module in modules}
+#   workflow  the Snakemake pipeline, the figures, the notebook and the cluster
+# Each test module declares its own (`pytestmark = pytest.mark.<tier>`); a module without one is
+# refused at collection, so that a new module cannot land in a tier by default.
+TIERS = ("unit", "physics", "workflow")
 
 
 def pytest_collection_modifyitems(config, items):
-    for item in items:
-        if not any(tier in item.keywords for tier in TIERS):
-            module = item.module.__name__.rsplit(".", 1)[-1]
-            item.add_marker(getattr(pytest.mark, TIER_OF.get(module, "physics")))
+    untiered = sorted({item.module.__name__ for item in items if not _module_tiers(item.module)})
+    if untiered:
+        raise pytest.UsageError(f"test modules without a tier: {', '.join(untiered)}; allowed: "
+                                f"pytestmark = pytest.mark.<tier> with <tier> one of {', '.join(TIERS)} "
+                                "(tests/conftest.py)")
     if not config.getoption("--cluster"):
         skip_cluster = pytest.mark.skip(reason="cluster: run with --cluster on a SLURM cluster (make test-cluster)")
         for item in items:
@@ -41,6 +37,12 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if "slow" in item.keywords:
             item.add_marker(skip)
+
+
+def _module_tiers(module) -> set:
+    marks = getattr(module, "pytestmark", [])
+    marks = marks if isinstance(marks, list) else [marks]
+    return {m.name for m in marks} & set(TIERS)
 
 
 @pytest.fixture(autouse=True)

@@ -15,6 +15,8 @@ from sphsand import Simulation, io, run
 
 from scene_builders import block, wall
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 DP = {"model": "drucker_prager", "set": "bui2008_aluminium"}
 
 

@@ -15,6 +15,8 @@ import yaml
 from sphsand import ConfigError, resolve
 from sphsand.study import load_study
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 ROOT = Path(__file__).resolve().parents[1]
 COLUMN = {"scene": "column", "spacing": 0.01, "column": {"aspect_ratio": 2.0},
           "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}}}

@@ -11,6 +11,8 @@ import pytest
 
 from sphsand import record, resolve, runner
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 MU_PLATE = math.tan(math.radians(31.5) / 2)  # tan(phi_c / 2) of Toyoura sand, the paper's wall friction
 
 

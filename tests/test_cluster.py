@@ -20,7 +20,7 @@ import pytest
 import xarray as xr
 import yaml
 
-pytestmark = pytest.mark.cluster
+pytestmark = [pytest.mark.workflow, pytest.mark.cluster]
 
 ROOT = Path(__file__).resolve().parents[1]
 SITE_WITHOUT_ACCOUNTING = ["--slurm-status-command", "squeue", "--slurm-no-account"]

@@ -6,6 +6,8 @@ import pytest
 
 from sphsand import ConfigError, resolve
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 GOOD = {
     "spacing": 0.01,
     "domain": {"lower": [-0.1, -0.1], "upper": [0.5, 0.3]},

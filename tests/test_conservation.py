@@ -9,6 +9,8 @@ from sphsand import Simulation
 
 from scene_builders import ELASTIC, block
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 
 # n = 4 takes the force loop's fourth-power form, n = 3 the general pow() form
 @pytest.mark.parametrize("exponent", [4.0, 3.0])

@@ -21,6 +21,8 @@ import pytest
 
 from sphsand import Simulation, resolve
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 G, RHO, NU = 9.81, 1000.0, 0.25
 LENGTH, HEIGHT, SPACING = 0.1, 0.03, 0.005
 

@@ -10,6 +10,8 @@ import pytest
 from sphsand import ConfigError, record, resolve, runner
 from sphsand.scenes import as_custom
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 COLUMN = {"scene": "column", "spacing": 0.0125, "column": {"aspect_ratio": 1.0},
           "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.85}},
           "run": {"t_end": 0.1, "output_interval": 0.01, "geostatic": {"max_time": 0.2}}}

@@ -7,6 +7,8 @@ from sphsand import Simulation
 
 from scene_builders import block, wall
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 E, NU, RHO = 1.0e6, 0.25, 1000.0
 K, G = E / (3 * (1 - 2 * NU)), E / (2 * (1 + NU))
 C_P = np.sqrt((K + 4 * G / 3) / RHO)

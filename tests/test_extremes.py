@@ -10,6 +10,8 @@ from sphsand import ConfigError, Simulation, _core, resolve, runner
 
 from scene_builders import ELASTIC
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 
 def test_single_particle_free_fall_follows_g_t2_over_2():
     scene = {"spacing": 0.01, "material": ELASTIC, "gravity": [0.0, -9.81],

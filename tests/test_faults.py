@@ -16,6 +16,8 @@ from sphsand import io, resolve, runner
 from sphsand import checkpoint as checkpoint_mod
 from sphsand.simulation import Simulation
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 SCENE = {"name": "restart", "scene": "column", "spacing": 0.01,
          "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}},
          "column": {"aspect_ratio": 2.0}, "output": {"snapshots": [0.03, 0.09]}, "run": {"t_end": 0.12}}

@@ -1,7 +1,10 @@
 """Analysis scripts run and write their figures."""
 
+import pytest
 import importlib.util
 from pathlib import Path
+
+pytestmark = pytest.mark.workflow  # the tier (tests/conftest.py)
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -6,6 +6,8 @@ import pytest
 
 from sphsand import _core
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 KERNELS = ["wendland_c2", "cubic_spline"]
 
 

@@ -11,6 +11,8 @@ from sphsand import _core
 from sphsand.config import ConfigError, model_schemas
 from sphsand.materials import at_rest_coefficient, critical_friction_angle, model_defaults, resolve_material
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 ROOT = Path(__file__).resolve().parents[1]
 MODELS = ROOT / "core" / "include" / "sphsand" / "models"
 

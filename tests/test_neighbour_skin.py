@@ -8,6 +8,8 @@ import pytest
 
 from sphsand import Simulation, _core
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 FIELDS = ("position", "velocity", "stress", "density", "void_ratio", "deviatoric_plastic_strain")
 
 

@@ -6,6 +6,8 @@ import pytest
 
 from sphsand import _core
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 
 def brute_force(x, radius):
     d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(-1)

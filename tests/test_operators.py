@@ -9,6 +9,8 @@ from sphsand import Simulation
 
 from scene_builders import block
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 A2 = np.array([[0.3, -1.1], [0.7, 0.2]])
 A3 = np.array([[0.3, -1.1, 0.4], [0.7, 0.2, -0.5], [-0.6, 0.9, 0.1]])
 

@@ -10,6 +10,8 @@ import xarray as xr
 
 from sphsand import paper_claims
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 A = [0.5, 1.0, 1.5, 3.0, 7.0]
 E0 = [0.75, 0.85, 0.95, 1.05]
 T = np.round(np.arange(0.0, 8.0001, 0.05), 10)

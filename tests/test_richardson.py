@@ -16,6 +16,8 @@ import yaml
 
 from sphsand.richardson import FLAGS, SAFETY_FACTOR, extrapolate
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 ROOT = Path(__file__).resolve().parents[1]
 
 

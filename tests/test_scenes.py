@@ -9,6 +9,8 @@ from sphsand import io, record, resolve, runner
 from sphsand.plotting import export_vtk, plot_snapshot
 from sphsand.probes import failure_line
 
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
+
 
 def column(a, spacing, material, **extra):
     return {"scene": "column", "spacing": spacing, "material": material, "column": {"aspect_ratio": a}, **extra}

@@ -5,6 +5,8 @@ import pytest
 
 from sphsand import element
 
+pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
+
 PHI_C = np.radians(31.5)
 M_C = 6 * np.sin(PHI_C) / (3 - np.sin(PHI_C))
 P_AT = 101.3e3

@@ -2,11 +2,14 @@
 fixed chunks added in order): a Drucker-Prager collapse of 2,560 particles (above the serial
 threshold of 2,048, so the parallel path runs), 300 steps: the fields and the energy ledger."""
 
+import pytest
 import numpy as np
 
 from sphsand import Simulation, _core
 
 from scene_builders import block, wall
+
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
 
 
 def collapse(threads):

@@ -4,12 +4,15 @@ gradient. In simple shear (div v = 0) the viscosity must all but vanish, in unif
 (curl v = 0) it must stay; off, the factor stays 1 (the pair loop then skips it); on, the
 results do not depend on the thread count or on a restart from a checkpoint."""
 
+import pytest
 import numpy as np
 
 from sphsand import Simulation, _core, resolve
 from sphsand import checkpoint as checkpoint_mod
 
 from scene_builders import block
+
+pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
 
 RATE = 10.0  # 1/s; the block's elastic c is about 100 m/s, h = 7.5 mm: 1e-4 c/h ~ 1.3/s
 

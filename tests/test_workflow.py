@@ -15,6 +15,8 @@ import pytest
 import xarray as xr
 import yaml
 
+pytestmark = pytest.mark.workflow  # the tier (tests/conftest.py)
+
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 TINY = yaml.safe_load((ROOT / "tests/data/tiny_study.yaml").read_text())
