@@ -14,7 +14,7 @@ from . import accuracy, io
 from .lube import lube_height, lube_runout
 from .plotting import free_surface
 from .probes import PRIMARY_RUNOUT, failure_line
-from .study import failures, finest
+from .study import failed_points, finest
 
 #: the runout axis names its measure (sphsand.probes.PRIMARY_RUNOUT)
 RUNOUT_LABEL = f"(d - di)/di ({PRIMARY_RUNOUT})"
@@ -28,10 +28,7 @@ def _grid(paths):
 def _not_drawn(ds) -> list[str]:
     """The grid points a figure of collapse.nc leaves out: failed or missing (with members and
     rungs, each point once)."""
-    shown = set()
-    for line in failures(ds):
-        shown.add(line.split(":")[0].split(", member")[0] + ": " + ("failed" if " failed" in line else "missing"))
-    return sorted(shown)
+    return sorted({f"a = {p['a']:g}, e0 = {p['e0']:g}: {p['stop_reason']}" for p in failed_points(ds)})
 
 
 def _say_not_drawn(fig, lines: list[str]) -> None:

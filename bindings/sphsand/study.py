@@ -551,10 +551,11 @@ def finest(ds: xr.Dataset) -> xr.Dataset:
     return ensemble.reduce_members(ds)
 
 
-def failures(ds: xr.Dataset) -> list[str]:
-    """One line per failed or missing grid point, with its reason (points a variant does not
-    run are not listed)."""
-    lines = []
+def failed_points(ds: xr.Dataset) -> list[dict]:
+    """The failed or missing grid points of a collapse.nc (points a variant does not run are not
+    listed): per point its `where` (a, e0, and the variant or rung and member where the study has
+    them), `a`, `e0`, `stop_reason` and `error`."""
+    points = []
     axis = "variant" if "variant" in ds.dims else "spacing" if "spacing" in ds.dims else None
     variants = list(ds[axis].values) if axis else [None]
     member_ids = list(ds["member"].values) if "member" in ds.dims else [None]
@@ -567,5 +568,11 @@ def failures(ds: xr.Dataset) -> list[str]:
                     if str(p.stop_reason.values) in ("failed", "missing"):
                         where = (f"a = {a:g}, e0 = {e0:g}" + (f", {axis} {v}" if v is not None else "")
                                  + (f", member {k}" if k is not None else ""))
-                        lines.append(f"{where}: {p.stop_reason.values} {p.error.values}")
-    return lines
+                        points.append({"where": where, "a": float(a), "e0": float(e0),
+                                       "stop_reason": str(p.stop_reason.values), "error": str(p.error.values)})
+    return points
+
+
+def failures(ds: xr.Dataset) -> list[str]:
+    """One line per failed or missing grid point, with its reason (failed_points)."""
+    return [f"{p['where']}: {p['stop_reason']} {p['error']}" for p in failed_points(ds)]

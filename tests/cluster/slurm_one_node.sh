@@ -22,7 +22,7 @@ if [ -n "$missing" ]; then
          $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurmctld slurmd slurm-client munge > /dev/null; }
 fi
 
-dir=$(mktemp -d /tmp/sphsand-slurm.XXXXXX)
+dir=$(mktemp -d -t sphsand-slurm.XXXXXX)  # under $TMPDIR
 chmod 755 "$dir"
 pids=()
 stop() {
