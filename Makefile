@@ -39,10 +39,13 @@ test-unit: install
 # exits 1 with the summary line (n failed of N) when any point failed. STUDY_FILE and WORKDIR
 # (results go to WORKDIR/results/<name>) run a study file from elsewhere.
 STUDY_FILE ?= studies/$(STUDY).yaml
+# a point reruns when its scene, its engine or its files change, not when a workflow script's
+# code does (the scene and the engine identity are the simulate rule's params)
+RERUN      := --rerun-triggers mtime params input
 WORKDIR    ?= .
 study: install
 	@name=$$($(PY) -c "import sys, yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" $(STUDY_FILE)) || exit 2; \
-	sm="$(VENV)/bin/snakemake -s $(CURDIR)/Snakefile --directory $(WORKDIR) --configfile $(abspath $(STUDY_FILE))"; \
+	sm="$(VENV)/bin/snakemake -s $(CURDIR)/Snakefile --directory $(WORKDIR) --configfile $(abspath $(STUDY_FILE)) $(RERUN)"; \
 	$$sm --cores $(CORES) --keep-going --rerun-incomplete; rc=$$?; \
 	if [ -f $(WORKDIR)/results/$$name/collapse.nc ]; then \
 	  $$sm --cores 1 --report results/$$name/report.html || rc=1; fi; \
@@ -52,7 +55,7 @@ study: install
 SLURM_ARGS ?=
 study-slurm: install
 	@name=$$($(PY) -c "import sys, yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" $(STUDY_FILE)) || exit 2; \
-	$(VENV)/bin/snakemake --profile profiles/slurm --configfile $(abspath $(STUDY_FILE)) \
+	$(VENV)/bin/snakemake --profile profiles/slurm --configfile $(abspath $(STUDY_FILE)) $(RERUN) \
 	  --slurm-logdir results/$$name/slurm $(SLURM_ARGS); rc=$$?; \
 	$(VENV)/bin/sphsand status $(STUDY_FILE) --results results/$$name --brief || rc=1; exit $$rc
 

@@ -9,3 +9,5 @@ default-resources:
   mem_mb: 1000
   runtime: 10
 rerun-incomplete: true
+# a point reruns on its scene, its engine (params) and its files, not on a script's code
+rerun-triggers: [mtime, params, input]

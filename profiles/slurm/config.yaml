@@ -12,6 +12,8 @@ executor: slurm
 jobs: 100
 latency-wait: 60
 rerun-incomplete: true
+# a point reruns on its scene, its engine (params) and its files, not on a script's code
+rerun-triggers: [mtime, params, input]
 keep-going: true
 default-resources:
   runtime: 30
