@@ -14,6 +14,7 @@ import yaml
 
 from sphsand import io, resolve, runner
 from sphsand import checkpoint as checkpoint_mod
+from sphsand.run_state import RunState
 from sphsand.simulation import Simulation
 
 pytestmark = pytest.mark.physics  # the tier (tests/conftest.py)
@@ -77,10 +78,12 @@ def test_checkpoint_round_trip_in_process(tmp_path):
     ck = tmp_path / "ck.npz"
     sim = Simulation(scene)
     sim.advance(0.01)
-    checkpoint_mod.save(ck, sim, {"k": 3, "snapshots": []})
+    saved = RunState(outputs_done=3, quiet_since=0.25, release_potential_energy=12.5, wall_time=4.0)
+    saved.series.add(0.0, kinetic_energy=0.0, potential_energy=12.5)
+    checkpoint_mod.save(ck, sim, saved)
     other = Simulation(scene)
     state = checkpoint_mod.load(ck, other)
-    assert state == {"k": 3, "snapshots": []}
+    assert state == saved
     for name in checkpoint_mod.ENGINE_FIELDS:
         assert np.array_equal(getattr(sim.engine, name), getattr(other.engine, name)), name
     assert other.engine.clock() == sim.engine.clock()
@@ -94,7 +97,7 @@ def test_foreign_or_corrupt_checkpoint_is_not_used(tmp_path, caplog):
     ck = tmp_path / "ck.npz"
     sim = Simulation(resolve(SCENE))
     sim.advance(0.005)
-    checkpoint_mod.save(ck, sim, {"snapshots": []})
+    checkpoint_mod.save(ck, sim, RunState())
     other_scene = resolve({**SCENE, "material": {**SCENE["material"], "parameters": {"initial_void_ratio": 0.9}}})
     fresh = Simulation(other_scene)
     assert checkpoint_mod.load(ck, fresh) is None and fresh.time == 0.0

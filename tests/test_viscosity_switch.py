@@ -9,6 +9,7 @@ import numpy as np
 
 from sphsand import Simulation, _core, resolve
 from sphsand import checkpoint as checkpoint_mod
+from sphsand.run_state import RunState
 
 from scene_builders import block
 
@@ -84,7 +85,7 @@ def test_the_switch_resumes_bitwise_from_a_checkpoint(tmp_path):
     sim = Simulation(scene)
     for _ in range(60):
         sim.step()
-    checkpoint_mod.save(tmp_path / "ck.npz", sim, {"snapshots": []})
+    checkpoint_mod.save(tmp_path / "ck.npz", sim, RunState())
     other = Simulation(scene)
     assert checkpoint_mod.load(tmp_path / "ck.npz", other) is not None
     for s in (sim, other):

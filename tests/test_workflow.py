@@ -266,6 +266,7 @@ def test_status_tells_done_failed_running_checkpointed_and_pending_points(tmp_pa
     rest pending; points not done carry an estimate of the time left. A failed point makes the
     exit status 1."""
     from sphsand import Simulation, checkpoint
+    from sphsand.run_state import RunState
     from sphsand.cli import main
     from sphsand.status import status
     from sphsand.study import grid_scene, load_study, run_point
@@ -282,7 +283,7 @@ def test_status_tells_done_failed_running_checkpointed_and_pending_points(tmp_pa
     sim = Simulation(grid_scene(study, 1.0, 1.05))
     for _ in range(3):
         sim.step()
-    checkpoint.save(results / "checkpoints" / "a1_e1.05.npz", sim, {"wall_time": 12.5})
+    checkpoint.save(results / "checkpoints" / "a1_e1.05.npz", sim, RunState(wall_time=12.5))
     (results / "benchmarks").mkdir()
     (results / "benchmarks" / "a0.5_e0.75.tsv").write_text(
         "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"

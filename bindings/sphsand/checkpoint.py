@@ -27,6 +27,7 @@ import numpy as np
 
 from . import _core
 from .io import atomic_target
+from .run_state import RunState
 
 log = logging.getLogger("sphsand")
 
@@ -56,13 +57,11 @@ def fingerprint(scene) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def save(path: str | Path, sim, runner_state: dict) -> Path:
-    """Writes the checkpoint atomically. `runner_state` must be JSON-serialisable except for its
-    'snapshots' entry (a list of dicts of arrays)."""
+def save(path: str | Path, sim, runner_state: RunState) -> Path:
+    """Writes the checkpoint of `sim` and the runner's state atomically."""
     arrays = {f"engine/{name}": np.array(getattr(sim.engine, name)) for name in ENGINE_FIELDS}
     arrays["engine/wall_position"] = np.array(sim.engine.wall_position)
-    state = dict(runner_state)
-    snapshots = state.pop("snapshots", [])
+    state, snapshots = runner_state.to_json(), runner_state.snapshots
     for k, snap in enumerate(snapshots):
         for name, value in snap.items():
             arrays[f"snapshot/{k}/{name}"] = np.asarray(value)
@@ -91,9 +90,9 @@ def peek(path: str | Path) -> dict | None:
         return None
 
 
-def load(path: str | Path, sim) -> dict | None:
+def load(path: str | Path, sim) -> RunState | None:
     """Restores `sim` (freshly built from the same scene) from the checkpoint and returns the
-    runner state, or returns None (sim untouched) when there is no usable checkpoint: missing,
+    runner's state, or returns None (sim untouched) when there is no usable checkpoint: missing,
     unreadable, or from another scene or engine build (logged)."""
     path = Path(path)
     if not path.is_file():
@@ -116,7 +115,5 @@ def load(path: str | Path, sim) -> dict | None:
     t, dt, dt_previous, steps = meta["clock"]
     sim.engine.set_clock(float(t), float(dt), float(dt_previous), int(steps))
     sim.engine.set_ledger(meta["ledger"])
-    state = meta["runner"]
-    state["snapshots"] = snapshots
     log.info("resumed from checkpoint %s at step %d, t = %.6g s", path, int(steps), float(t))
-    return state
+    return RunState.from_json(meta["runner"], snapshots)

@@ -16,7 +16,7 @@ import contextlib
 import logging
 import math
 import time as wallclock
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -26,20 +26,10 @@ from . import checkpoint as checkpoint_mod
 from . import probes as probes_mod
 from .config import ConfigError
 from .resolve import ResolvedScene, resolve
+from .run_state import RunState, Series, stop_reason as stop_rule
 from .simulation import GeostaticError, InadmissibleStateError, Simulation
 
 log = logging.getLogger("sphsand")
-
-
-@dataclass
-class Series:
-    t: list = field(default_factory=list)
-    values: dict = field(default_factory=dict)
-
-    def add(self, t: float, **vals) -> None:
-        self.t.append(t)
-        for k, v in vals.items():
-            self.values.setdefault(k, []).append(v)
 
 
 @dataclass
@@ -157,25 +147,21 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     state = checkpoint_mod.load(checkpoint, sim) if checkpoint else None
     resumed = state is not None
     stop_reason, failed, error = "t_end", False, ""
-    if state is None:
-        state = {"series_t": [], "series": {}, "snapshots": [], "geostatic": {}, "k": 0,
-                 "quiet_since": None, "release_pe": None, "wall_time": 0.0}
-    series = Series(state["series_t"], state["series"])
-    snapshots = state["snapshots"]
+    state = state or RunState()
+    series, snapshots = state.series, state.snapshots
     t_end, dt_out = run_cfg["t_end"], run_cfg["output_interval"]
     snap_times = snapshot_times(cfg)
-    rest = run_cfg.get("rest")
     last_checkpoint = wallclock.perf_counter()
-
-    earlier_wall_time = state["wall_time"]  # spent by the runs this one resumes
+    earlier_wall_time = state.wall_time  # spent by the runs this one resumes
 
     def save_checkpoint() -> None:
-        checkpoint_mod.save(checkpoint, sim, {**state, "wall_time": earlier_wall_time + wallclock.perf_counter() - start})
+        state.wall_time = earlier_wall_time + wallclock.perf_counter() - start
+        checkpoint_mod.save(checkpoint, sim, state)
 
     try:
         if not resumed:
             if "geostatic" in run_cfg:
-                geo = state["geostatic"] = sim.settle(progress)
+                geo = state.geostatic = sim.settle(progress)
                 log.info("geostatic stage: %s", geo)
                 if not geo["converged"]:
                     raise GeostaticError(
@@ -189,16 +175,15 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
                 progress.sample({"t": sim.time, **values})
             if 0.0 in cfg["output"]["snapshots"] or cfg["output"].get("particles_interval"):
                 snapshots.append(probes_mod.snapshot(sim))
-            state["release_pe"] = series.values["potential_energy"][0]
-        release_pe = state["release_pe"]
+            state.release_potential_energy = series.values["potential_energy"][0]
         # the engine checks the energy every step from here (probes.energy_scale: m g H)
-        sim.engine.arm_energy_guard(release_pe, series.values["kinetic_energy"][0],
+        sim.engine.arm_energy_guard(state.release_potential_energy, series.values["kinetic_energy"][0],
                                     run_cfg["energy_growth_limit"], probes_mod.energy_scale(sim))
         # SIGTERM raises Terminated inside advance (between steps) or as advance returns, where
         # the bookkeeping is whole; the bookkeeping itself runs with SIGTERM held back. A
         # snapshot time that advance reached without its snapshot is taken on resuming.
-        while "stopped" not in state:
-            t_next = min((state["k"] + 1) * dt_out, t_end)
+        while state.stopped is None:
+            t_next = min((state.outputs_done + 1) * dt_out, t_end)
             for ts in [t for t in snap_times if t < t_next - 1e-12 and not _taken(snapshots, t)]:
                 sim.advance(ts, progress=progress)
                 with sigterm_deferred():
@@ -207,30 +192,20 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
             with sigterm_deferred():
                 if any(abs(t_next - ts) < 1e-12 for ts in snap_times) and not _taken(snapshots, t_next):
                     snapshots.append(probes_mod.snapshot(sim))
-                state["k"] += 1
+                state.outputs_done += 1
                 values = probe(sim)
                 series.add(sim.time, **values)
                 if hasattr(progress, "sample"):
                     progress.sample({"t": sim.time, **values})
-                released = release_pe - values["potential_energy"]
-                if sim.steps >= run_cfg["max_steps"]:
-                    state["stopped"] = "max_steps"
-                elif rest is not None and released > 0 and values["kinetic_energy"] < rest["fraction"] * released:
-                    if state["quiet_since"] is None:
-                        state["quiet_since"] = sim.time
-                    if sim.time - state["quiet_since"] >= rest["hold_time"] - 1e-12:
-                        state["stopped"] = "rest"
-                elif rest is not None and released > 0:
-                    state["quiet_since"] = None
-                if "stopped" not in state and sim.time >= t_end - 1e-12:
-                    state["stopped"] = "t_end"
-                if ("stopped" not in state and checkpoint and interval > 0
+                state.stopped, state.quiet_since = stop_rule(state, {"time": sim.time, "steps": sim.steps, **values},
+                                                             run_cfg)
+                if (state.stopped is None and checkpoint and interval > 0
                         and wallclock.perf_counter() - last_checkpoint >= interval):
                     save_checkpoint()
                     last_checkpoint = wallclock.perf_counter()
-        stop_reason = state["stopped"]
+        stop_reason = state.stopped
     except Terminated:
-        if checkpoint and state["release_pe"] is not None:
+        if checkpoint and state.release_potential_energy is not None:
             save_checkpoint()
             log.warning("terminated at step %d, t = %.6g s: checkpoint %s written", sim.steps, sim.time, checkpoint)
         raise
@@ -246,7 +221,7 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
         snapshots.append(probes_mod.snapshot(sim))
     return RunOutcome(sim=sim, series=series, snapshots=snapshots, stop_reason=stop_reason,
                       wall_time=earlier_wall_time + wallclock.perf_counter() - start,
-                      geostatic=state["geostatic"], failed=failed, error=error, resumed=resumed)
+                      geostatic=state.geostatic, failed=failed, error=error, resumed=resumed)
 
 
 def particles_folder(out) -> Path:
