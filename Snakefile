@@ -14,7 +14,7 @@ include: "workflow/rules/common.smk"
 
 
 # the report's landing page: the study, its spacing, its expected error and its failures
-# (written with collapse.nc by the combine step, sphsand.landing)
+# (written with collapse.nc by the combine step, sphsand.study.landing)
 report: os.path.abspath(f"{RESULTS}/landing.rst")
 
 

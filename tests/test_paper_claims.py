@@ -1,4 +1,4 @@
-"""sphsand.paper_claims on synthetic collapses whose answers are known: a grid built to every claim
+"""sphsand.paper.claims on synthetic collapses whose answers are known: a grid built to every claim
 of Yin et al. (2018) meets all of them, and each claim fails, naming the slice, when its
 property is broken."""
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphsand import paper_claims
+from sphsand.paper import claims as paper_claims
 
 pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
 

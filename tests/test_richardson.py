@@ -127,10 +127,11 @@ def test_a_ladder_and_variants_together_are_refused():
 
 
 def test_expected_error_table_interpolates_and_marks_its_edges():
-    """The single-run error estimate (sphsand.accuracy): exact at the table's nodes, between
+    """The single-run error estimate (sphsand.paper.accuracy): exact at the table's nodes, between
     them in log a and log(di/dx), the nearest edge outside (marked); only for the template column
     with SIMSAND on its default base and numerics."""
-    from sphsand import accuracy, resolve
+    from sphsand import resolve
+    from sphsand.paper import accuracy
 
     columns = accuracy.table()["columns"]
     a = sorted(columns)

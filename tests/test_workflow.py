@@ -103,8 +103,8 @@ def test_combined_dataset_structure(tiny_result):
         for name in ds.data_vars:
             assert "long_name" in ds[name].attrs, name
         assert ds.t.attrs["units"] == "1"
-        # a single-spacing study says how far its numbers are from converged (sphsand.accuracy)
-        from sphsand.accuracy import expected_error
+        # a single-spacing study says how far its numbers are from converged (sphsand.paper.accuracy)
+        from sphsand.paper.accuracy import expected_error
 
         for a in (0.5, 1.0):  # of the measure the table was built from
             want = expected_error(a, 0.1 / 0.0125)["runout"]
@@ -186,7 +186,7 @@ def test_cluster_path_with_local_submit_script(tmp_path):
 def test_study_variants_combine_into_a_convergence_table(tmp_path):
     """Variants add a grid axis: one record per (a, e0, variant), combined with a `variant`
     dimension; the table compares each variant with the finest spacing, which deviates by 0."""
-    from sphsand.convergence import table
+    from sphsand.paper.convergence import table
     from sphsand.study import combine, grid_points, load_study, reference_variant, run_point
 
     study = load_study({
@@ -224,7 +224,7 @@ def test_every_reader_takes_a_run_record_and_a_study_record(tmp_path):
     from sphsand import io
     from sphsand.cli import main
     from sphsand.plotting import export_vtk, plot_snapshot
-    from sphsand.status import status
+    from sphsand.study.status import status
     from sphsand.study import combine, grid_scene, load_study, run_point
 
     study = load_study({**TINY, "grid": {"aspect_ratio": [0.5], "e0": [0.75, 1.05]},
@@ -268,7 +268,7 @@ def test_status_tells_done_failed_running_checkpointed_and_pending_points(tmp_pa
     from sphsand import Simulation, checkpoint
     from sphsand.run_state import RunState
     from sphsand.cli import main
-    from sphsand.status import status
+    from sphsand.study.status import status
     from sphsand.study import grid_scene, load_study, run_point
 
     project = tmp_path / "project"
@@ -431,7 +431,7 @@ def test_the_time_series_figure_follows_the_studys_own_grid(tmp_path, monkeypatc
     import matplotlib
 
     matplotlib.use("Agg")
-    from sphsand import figures
+    from sphsand.paper import figures
 
     t = np.linspace(0, 4, 9)
     a_vals, e_vals = [2.0, 3.0, 4.0, 5.0, 6.0], [0.75, 0.95]

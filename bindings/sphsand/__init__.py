@@ -5,17 +5,11 @@ builds the collapse experiments (`scenes`), runs them (`runner`) and records the
 `io`). The material-point driver is `sphsand.element`.
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-try:  # the version is written once, in pyproject.toml
-    __version__ = version("sphsand")
-except PackageNotFoundError:  # a source tree on sys.path without an install
-    __version__ = "unknown"
-
-from . import _core  # noqa: E402
-from .config import ConfigError, load  # noqa: E402
-from .resolve import resolve  # noqa: E402
-from .simulation import Simulation  # noqa: E402
+from . import _core
+from ._version import __version__
+from .config import ConfigError, load
+from .resolve import resolve
+from .simulation import Simulation
 
 
 def run(scene, out=None, progress=None, threads=None, checkpoint=None):

@@ -17,10 +17,10 @@ from pathlib import Path
 
 
 def _status(study_path: str, results: str | None, brief: bool = False) -> int:
-    """Where a study's runs stand (sphsand.status); exit 1 when a point failed."""
-    from . import ConfigError
-    from .status import results_folder, status, summary
-    from .study import load_study
+    """Where a study's runs stand (sphsand.study.status); exit 1 when a point failed."""
+    from .config import ConfigError
+    from .study.spec import load_study
+    from .study.status import results_folder, status, summary
 
     try:
         study = load_study(study_path)
@@ -79,7 +79,8 @@ def _template(args) -> int:
     expands into: bodies, walls, domain, initial stress and probe)."""
     import yaml
 
-    from . import ConfigError, resolve
+    from .config import ConfigError
+    from .resolve import resolve
     from .materials import at_rest_coefficient, resolve_material
     from .scenes import as_custom
 
@@ -202,7 +203,7 @@ def _check_options(args) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from . import __version__
+    from ._version import __version__
 
     parser = argparse.ArgumentParser(prog="sphsand", description=__doc__.splitlines()[0],
                                      epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -247,7 +248,9 @@ def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING if getattr(args, "quiet", False) else logging.INFO,
                         format="%(asctime)s %(levelname)s %(message)s", stream=sys.stderr)
 
-    from . import ConfigError, resolve, runner
+    from . import runner
+    from .config import ConfigError
+    from .resolve import resolve
     from .simulation import Simulation
 
     if args.command == "status":

@@ -1,7 +1,7 @@
 """What a run measures: energies, the flow front and deposit height, snapshots, energy guard.
 
 The flow front d is measured in several ways (sphsand.fronts; docs/outputs.md, *The runout
-measures*), each recorded as a normalised runout (d - di)/di; `runout` and `front` are those of
+measures*; the names and long names in sphsand.outputs), each recorded as a normalised runout (d - di)/di; `runout` and `front` are those of
 the primary measure, PRIMARY_RUNOUT. The deposit height h is the connected extent upwards from
 the base: the last height before the first gap wider than 3 dx with no particle in it, plus
 dx/2 (a particle in flight is beyond a gap). At t = 0 a lattice-filled column gives d = di by
@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import fronts
+from .outputs import PRIMARY_RUNOUT, RUNOUT_MEASURES  # noqa: F401 (the table's names, read here)
 from .simulation import Simulation, stress_invariants
 
 
@@ -39,18 +40,6 @@ GAP, WIDE_GAP, connected_extent = fronts.GAP, fronts.WIDE_GAP, fronts.connected_
 #: the deposit thickness h_c of the thickness and extrapolated fronts when output.front_thickness is not given (m)
 FRONT_THICKNESS = 0.015
 
-#: {record name: long name} of the runout measures, each (d - di)/di of its front d
-RUNOUT_MEASURES = {
-    "runout_connected": f"normalized runout of the connected front (gaps of {GAP:g} spacings)",
-    "runout_connected_wide": f"normalized runout of the connected front (gaps of {WIDE_GAP:g} spacings)",
-    "runout_thickness": "normalized runout of the front at the deposit thickness h_c",
-    "runout_q99": "normalized runout of the front with 1 % of the mass beyond it",
-    "runout_q995": "normalized runout of the front with 0.5 % of the mass beyond it",
-    "runout_extrapolated": "normalized runout of the free surface between h_c and 2 h_c extrapolated to zero thickness",
-}
-#: the measure recorded as `runout` (and `front`): the one that converges in the spacing and holds
-#: against round-off (docs/validation.md, *The runout: which measure converges*)
-PRIMARY_RUNOUT = "runout_q99"
 
 
 class BaseProbe:

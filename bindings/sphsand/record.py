@@ -14,31 +14,9 @@ import math
 import numpy as np
 import xarray as xr
 
-from . import _core, __version__, accuracy, probes
+from . import _core, outputs, probes
+from ._version import __version__
 
-SERIES_META = {
-    "runout": ("1", f"normalized runout (d - di)/di of the primary front ({probes.PRIMARY_RUNOUT})"),
-    **{name: ("1", long_name) for name, long_name in probes.RUNOUT_MEASURES.items()},
-    "height": ("1", "normalized deposit height h/di"),
-    "front": ("m", "flow front position d from the back wall (the primary front)"),
-    "top": ("m", "deposit height h above the base"),
-    "kinetic_energy": ("J", "kinetic energy of the material (per metre of thickness in 2D)"),
-    "potential_energy": ("J", "gravitational potential energy -sum m g.x"),
-    **{f"work_{name}": ("J", description) for name, description in _core.ledger_terms.items()},
-}
-
-SNAPSHOT_META = {
-    "position": ("m", "particle position"),
-    "velocity": ("m s-1", "particle velocity"),
-    "p": ("Pa", "mean effective stress p' (compression positive)"),
-    "q": ("Pa", "deviatoric stress q"),
-    "void_ratio": ("1", "void ratio e"),
-    "deviatoric_plastic_strain": ("1", "deviatoric plastic strain eps_d^p"),
-}
-
-
-#: the series whose last value the record keeps as `<name>_final`
-FINAL_SERIES = ("runout", "height", *probes.RUNOUT_MEASURES)
 
 
 def characteristic_time(scene) -> float:
@@ -60,25 +38,17 @@ def build(outcome) -> xr.Dataset:
     t = np.asarray(outcome.series.t, dtype=float) / tc
     ds = xr.Dataset(coords={"t": ("t", t, {"units": "1", "long_name": "normalized time t/tc"})})
     for name, values in outcome.series.values.items():
-        units, long_name = SERIES_META.get(name, ("1", name))
-        ds[name] = ("t", np.asarray(values, dtype=float), {"units": units, "long_name": long_name})
+        ds[name] = ("t", np.asarray(values, dtype=float), outputs.attrs(name))
     probe = probes.for_scene(scene)
     collapse = isinstance(probe, probes.CollapseProbe)
-    for name in FINAL_SERIES:
+    for name in outputs.FINAL_OF:
         if name in ds or collapse:  # a collapse's record has them all, NaN where the run failed
             final = float(ds[name].values[-1]) if name in ds and ds.sizes["t"] and not outcome.failed else np.nan
-            ds[f"{name}_final"] = ((), final, {"units": "1", "long_name": f"final {SERIES_META[name][1]}"})
+            ds[f"{name}_final"] = ((), final, outputs.attrs(f"{name}_final"))
     if collapse:
         ds["runout_final"].attrs["comment"] = f"the primary measure: {probes.PRIMARY_RUNOUT}_final"
         ds["runout_thickness_final"].attrs["comment"] = f"h_c = {probe.front_thickness:g} m"
-    ds["tc"] = ((), tc, {"units": "s", "long_name": "characteristic time sqrt(hi/g)"})
-    expected = accuracy.for_scene(scene)
-    if expected is not None and "runout_final" in ds:
-        for name, quantity in zip(("runout", "height"), accuracy.quantities()):
-            ds[f"{quantity}_expected_error"] = ((), expected[name], {
-                "units": "1", "long_name": f"expected relative error of {quantity}_final at this spacing (an estimate)",
-                "comment": f"from the convergence study of sphsand (docs/validation.md), {expected['basis']}; "
-                           + ("outside the study's range: its nearest edge" if expected["outside"] else "interpolated")})
+    ds["tc"] = ((), tc, outputs.attrs("tc"))
     if outcome.snapshots:
         dim = scene.dimension
         ds = ds.assign_coords(
@@ -93,8 +63,7 @@ def build(outcome) -> xr.Dataset:
                 continue
             data = np.stack([s[name] for s in outcome.snapshots])
             dims = ("snapshot", "particle", "component") if data.ndim == 3 else ("snapshot", "particle")
-            units, long_name = SNAPSHOT_META.get(name, ("1", name))
-            ds[name] = (dims, data, {"units": units, "long_name": long_name})
+            ds[name] = (dims, data, outputs.attrs(name))
     steps = sim.steps if sim is not None else 0
     ds.attrs.update({
         "Conventions": "CF-1.8",

@@ -16,7 +16,7 @@ scheme (ORDER_RANGE). Otherwise no limit is given and the flag says why. With tw
 order is assumed (first, the order of SPH's boundary and free-surface errors) and the safety
 factor is 3, as Roache prescribes for two grids; the flag says so.
 
-Rungs that are ensemble means (sphsand.ensemble) come with standard errors. Where both
+Rungs that are ensemble means (sphsand.study.ensemble) come with standard errors. Where both
 differences of the three finest means are within RESOLVED standard errors of the difference,
 the ladder cannot see the discretisation error under the round-off: no order is observed, and
 the limit is the finest mean with the error max(|f_3 - f_2|, RESOLVED se_23) (se_23 the standard

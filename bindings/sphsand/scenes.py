@@ -26,7 +26,7 @@ import numpy as np
 from . import materials
 from .checks import refuse_contradictions
 from .config import ConfigError, fill_defaults, scene_schema, validate
-from .lube import lube_runout
+from .paper.lube import lube_runout  # the domain's length: room for Lube's runout
 
 
 def _friction_default(material: dict) -> float:

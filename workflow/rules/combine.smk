@@ -37,7 +37,7 @@ rule convergence:
         "../scripts/convergence.py"
 
 
-# The qualitative claims of Yin et al. (2018) about their grid, one by one (sphsand.paper_claims):
+# The qualitative claims of Yin et al. (2018) about their grid, one by one (sphsand.paper.claims):
 # what each says, the criterion it is judged on, what the study measured, how many slices meet it.
 rule paper_claims:
     input:

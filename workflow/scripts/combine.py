@@ -2,7 +2,8 @@
 write the report's landing page."""
 import logging
 
-from sphsand import io, landing
+from sphsand import io
+from sphsand.study import landing
 from sphsand.study import combine, failures, load_study
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821

@@ -6,7 +6,7 @@ import matplotlib
 import xarray as xr
 
 matplotlib.use("Agg")
-from sphsand.convergence import pareto_plot, table  # noqa: E402
+from sphsand.paper.convergence import pareto_plot, table  # noqa: E402
 from sphsand.study import load_study, reference_variant  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,  # noqa: F821

@@ -2,6 +2,6 @@
 import matplotlib
 
 matplotlib.use("Agg")
-from sphsand import figures  # noqa: E402
+from sphsand.paper import figures  # noqa: E402
 
 getattr(figures, snakemake.rule)(list(snakemake.input), snakemake.output[0])  # noqa: F821

@@ -1,7 +1,7 @@
 # The error of a single run's final runout and height at its resolution (particles across
 # the base, di/dx), signed (value - reference) / reference, from the convergence study of
 # sphsand: the column template, e0 = 0.95, default numerics, the paper's fixed base.
-# Written by sphsand.accuracy from individual runs of the convergence study's scenes (one thread, 2-core Intel Xeon VM); docs/validation.md shows it as a table.
+# Written by sphsand.paper.accuracy from individual runs of the convergence study's scenes (one thread, 2-core Intel Xeon VM); docs/validation.md shows it as a table.
 measure: runout_connected  # the front the runout columns are of (sphsand.probes.RUNOUT_MEASURES)
 basis: relative to the finest run or the limit of each measured aspect ratio (the table says which)
 columns:

@@ -8,7 +8,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from . import __version__, probes
+from .. import probes
+from .._version import __version__
 
 
 def _spacings_mm(ds: xr.Dataset) -> str:

@@ -33,7 +33,9 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .config import fill_defaults
+from ..config import fill_defaults
+from ..study.collapse import finest
+from ..study.ensemble import standard_error
 
 
 #: |runout - final| within this share of the final runout from then on: the collapse has ceased
@@ -90,7 +92,6 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
     at t = 0, after the geostatic stage). On a spacing ladder, of its finest rung. The time
     measures read the runout's series (the connected front's for a record written before the
     runout measures, which has no other); a column without a series is left out."""
-    from .study import finest
 
     ds = finest(ds)
     di = reference_length(ds)
@@ -137,7 +138,6 @@ def column_measures(ds: xr.Dataset) -> pd.DataFrame:
 def _standard_error(p: xr.Dataset, name: str) -> float:
     """The standard error of an ensemble's mean final value (NaN without an ensemble, or of one
     member)."""
-    from .ensemble import standard_error
 
     if f"{name}_std" not in p or "members_used" not in p:
         return np.nan

@@ -21,7 +21,7 @@ from importlib import resources
 
 import numpy as np
 
-from .config import yaml_load
+from ..config import yaml_load
 
 
 def quantities() -> tuple[str, str]:
@@ -84,7 +84,7 @@ def expected_error(aspect_ratio: float, particles_across: float) -> dict:
 def for_scene(scene) -> dict | None:
     """The expected error of a resolved scene, or None where the study says nothing (not the
     column template with SIMSAND on its default base and numerics)."""
-    from .config import fill_defaults
+    from ..config import fill_defaults
 
     config = scene.config
     if config.get("scene") != "column" or config["material"]["model"] != "simsand" or int(config["dimension"]) != 2:
@@ -102,11 +102,27 @@ def for_scene(scene) -> dict | None:
     return expected_error(float(col["aspect_ratio"]), float(col["base_length"]) / float(config["spacing"]))
 
 
+def attach(ds, scene):
+    """The record `ds` of a resolved `scene` with the expected error of its spacing (for_scene) as
+    `<quantity>_expected_error` variables; unchanged where the convergence study says nothing or
+    the record has no final runout (a study attaches it to each grid point's record)."""
+    expected = for_scene(scene)
+    if expected is None or "runout_final" not in ds:
+        return ds
+    ds = ds.copy()
+    for name, quantity in zip(("runout", "height"), quantities()):
+        ds[f"{quantity}_expected_error"] = ((), expected[name], {
+            "units": "1", "long_name": f"expected relative error of {quantity}_final at this spacing (an estimate)",
+            "comment": f"from the convergence study of sphsand (docs/validation.md), {expected['basis']}; "
+                       + ("outside the study's range: its nearest edge" if expected["outside"] else "interpolated")})
+    return ds
+
+
 def build_table(finals: dict, base_length: float = 0.1) -> dict:
     """{a: {spacing: (runout, height)}} of a convergence study -> the table's data: per aspect
     ratio, the signed relative error of each rung against the reference (the Richardson limit
     of the finest three rungs when they are in the asymptotic range, the finest run otherwise)."""
-    from .richardson import extrapolate
+    from ..richardson import extrapolate
 
     columns = {}
     for a in sorted(finals):
@@ -144,14 +160,14 @@ def write_table(data: dict, path, source: str) -> None:
     header = ("# The error of a single run's final runout and height at its resolution (particles across\n"
               "# the base, di/dx), signed (value - reference) / reference, from the convergence study of\n"
               "# sphsand: the column template, e0 = 0.95, default numerics, the paper's fixed base.\n"
-              f"# Written by sphsand.accuracy from {source}; docs/validation.md shows it as a table.\n")
+              f"# Written by sphsand.paper.accuracy from {source}; docs/validation.md shows it as a table.\n")
     body = {"measure": data.get("measure", "runout_connected"), "basis": data["basis"], "columns": data["columns"]}
     with open(path, "w") as f:
         f.write(header + yaml.safe_dump(body, sort_keys=False, default_flow_style=None, width=100))
 
 
 def main(argv=None) -> int:
-    """`python -m sphsand.accuracy results/convergence/collapse.nc`: rewrites the package's
+    """`python -m sphsand.paper.accuracy results/convergence/collapse.nc`: rewrites the package's
     table of expected errors from a run of studies/convergence.yaml."""
     import argparse
 

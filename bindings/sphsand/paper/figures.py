@@ -10,11 +10,12 @@ import json
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import accuracy, io
+from .. import io
+from ..plotting import free_surface
+from ..probes import PRIMARY_RUNOUT, failure_line
+from ..study.collapse import failed_points, finest
+from . import accuracy
 from .lube import lube_height, lube_runout
-from .plotting import free_surface
-from .probes import PRIMARY_RUNOUT, failure_line
-from .study import failed_points, finest
 
 #: the runout axis names its measure (sphsand.probes.PRIMARY_RUNOUT)
 RUNOUT_LABEL = f"(d - di)/di ({PRIMARY_RUNOUT})"
@@ -47,7 +48,7 @@ def fig11(paths, out):
     """Final runout and height against a, with Lube's laws. On a spacing ladder: the finest
     rung's values, and the limits at zero spacing with their error bars where the ladder gives
     one (convergence_flag 0, 3 or 6: asymptotic, two rungs, within the ensemble's spread). At one spacing: also the converged values
-    the expected error of that spacing implies (sphsand.accuracy), marked as estimates."""
+    the expected error of that spacing implies (sphsand.paper.accuracy), marked as estimates."""
     full = io.open_record(paths[0])
     ds = finest(full)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))

@@ -17,7 +17,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import checkpoint, io
+from .. import checkpoint, io
+from .execute import point_paths
+from .schedule import estimated_wall_seconds
+from .spec import grid_points
 
 #: a job whose log changed within this many seconds counts as running (it logs every 60 s)
 RUNNING_WITHIN = 150.0
@@ -70,7 +73,6 @@ def status(study: dict, results: str | Path, now: float | None = None) -> list[d
     done). A finished point with a Snakemake benchmark file also gets `cpu_time` and
     `piece_wall_time`, the CPU and wall seconds of the job that finished it, and `resumed` when
     that job was only the last piece of a run resumed from a checkpoint."""
-    from .study import estimated_wall_seconds, grid_points, point_paths
 
     now = time.time() if now is None else now
     rows = []

@@ -70,7 +70,7 @@ def pareto_plot(df: pd.DataFrame, out: str) -> None:
 
 
 def main(argv=None) -> int:
-    """`python -m sphsand.convergence studies/convergence.yaml`: the table and the Pareto plot
+    """`python -m sphsand.paper.convergence studies/convergence.yaml`: the table and the Pareto plot
     from the runs that exist so far (a study's finest runs take hours; the workflow's rule
     `convergence` needs them all)."""
     import argparse

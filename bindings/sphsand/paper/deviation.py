@@ -1,38 +1,14 @@
-"""The Lube et al. (2005, Phys. Rev. E 72:041301) collapse laws with their stated ranges, and
-the deviation of a study from them.
-
-runout (d - di)/di = 1.2 a for a < 1.8 and 1.9 a^(2/3) for a > 2.8 (transition in between);
-height h/di = a for a < 1.15 (summit undisturbed) and a^(2/5) above.
-"""
+"""A study's final runout and height against the Lube et al. (2005) laws (sphsand.paper.lube):
+the table the workflow writes as results/<study>/lube_deviation.csv."""
 
 from __future__ import annotations
 
-import numpy as np
 import pandas as pd
 
-from .richardson import FLAGS
-
-def lube_runout(a: float) -> float:
-    """Lube et al. (2005): (d - di)/di = 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8), linear between."""
-    if a <= 1.8:
-        return 1.2 * a
-    if a >= 2.8:
-        return 1.9 * a ** (2 / 3)
-    lo, hi = 1.2 * 1.8, 1.9 * 2.8 ** (2 / 3)
-    return lo + (hi - lo) * (a - 1.8) / 1.0
-
-
-def lube_height(a: float) -> float:
-    """Lube et al. (2005): h/di = a (a < 1.15), a^(2/5) (a > 1.15)."""
-    return a if a <= 1.15 else a ** 0.4
-
-
-RUNOUT_RANGES = {"linear": (0.0, 1.8), "transition": (1.8, 2.8), "power": (2.8, np.inf)}
-HEIGHT_RANGES = {"linear": (0.0, 1.15), "power": (1.15, np.inf)}
-
-
-def regime(a: float, ranges: dict) -> str:
-    return next(k for k, (lo, hi) in ranges.items() if lo <= a < hi)
+from ..richardson import FLAGS
+from ..study.collapse import finest
+from . import accuracy
+from .lube import HEIGHT_RANGES, RUNOUT_RANGES, lube_height, lube_runout, regime
 
 
 def deviation_table(full) -> pd.DataFrame:
@@ -40,12 +16,9 @@ def deviation_table(full) -> pd.DataFrame:
     against Lube's laws; on a ladder also the limits at zero spacing, their deviation from Lube
     and that deviation's numerical error (the limit's error bar over Lube's value), with the
     convergence flag. A single-spacing study of the column template carries the error expected
-    at its spacing from the project's convergence study (sphsand.accuracy) and the converged
+    at its spacing from the project's convergence study (sphsand.paper.accuracy) and the converged
     value it implies, both estimates. Every runout measure is given beside the primary one; in
     an ensemble the values are the members' means, with their standard deviations."""
-    from . import accuracy
-    from .study import finest
-
     ds = finest(full)
     rows = []
     for a in ds.aspect_ratio.values:

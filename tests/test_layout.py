@@ -1,0 +1,92 @@
+"""The package's layering: no import cycle (imports inside functions included), and the generic
+path of a run (scene to record) does not reach the study or the reference study's code."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import sphsand
+
+pytestmark = pytest.mark.unit
+
+ROOT = Path(sphsand.__file__).resolve().parent
+#: a run from a scene to its record; it may use the Lube laws (the column template sizes its domain
+#: by Lube's runout) but nothing else of sphsand.paper, and nothing of sphsand.study
+GENERIC = ("config", "resolve", "scenes", "checks", "materials", "scene_extras", "simulation", "runner",
+           "run_state", "checkpoint", "probes", "fronts", "record", "io", "progress", "plotting")
+ALLOWED_PAPER = {"sphsand.paper", "sphsand.paper.lube"}
+
+
+def modules() -> dict:
+    out = {}
+    for path in ROOT.rglob("*.py"):
+        parts = ("sphsand",) + path.relative_to(ROOT).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = path
+    return out
+
+
+def import_graph() -> dict:
+    """{module: the package's modules it imports anywhere in its text}."""
+    mods = modules()
+    known = set(mods) | {"sphsand._core"}
+    graph = {}
+    for name, path in mods.items():
+        package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+        targets = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = package.split(".")[:len(package.split(".")) - node.level + 1]
+                    source = ".".join(base + ([node.module] if node.module else []))
+                else:
+                    source = node.module or ""
+                for alias in node.names:
+                    sub = f"{source}.{alias.name}"
+                    targets.add(sub if sub in known else source)
+            elif isinstance(node, ast.Import):
+                targets.update(alias.name for alias in node.names)
+        graph[name] = {t for t in targets if t in known and t != name}
+    return graph
+
+
+def reachable(graph: dict, start: str) -> set:
+    seen, todo = set(), [start]
+    while todo:
+        for nxt in graph.get(todo.pop(), ()):
+            if nxt not in seen:
+                seen.add(nxt)
+                todo.append(nxt)
+    return seen
+
+
+def test_the_graph_is_read_from_the_sources():
+    graph = import_graph()
+    assert "sphsand.study.collapse" in graph["sphsand.study"]
+    assert "sphsand.runner" in reachable(graph, "sphsand.study.execute")
+    assert "sphsand.paper.lube" in graph["sphsand.scenes"]
+
+
+def test_no_module_imports_itself_through_others():
+    graph = import_graph()
+    cycles = sorted(m for m in graph if m in reachable(graph, m))
+    assert not cycles, f"modules on an import cycle: {cycles}"
+
+
+def test_the_generic_path_does_not_reach_the_study_or_the_paper():
+    graph = import_graph()
+    for name in GENERIC:
+        reached = reachable(graph, f"sphsand.{name}")
+        wrong = sorted(m for m in reached if m.startswith("sphsand.study")
+                       or (m.startswith("sphsand.paper") and m not in ALLOWED_PAPER))
+        assert not wrong, f"sphsand.{name} reaches {wrong}"
+
+
+def test_a_run_loads_neither_the_study_nor_the_paper():
+    code = ("import sys, sphsand.runner, sphsand.record, sphsand.cli; "
+            "print(sorted(m for m in sys.modules if m.startswith(('sphsand.study', 'sphsand.paper.'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip().splitlines()[-1] == "['sphsand.paper.lube']"
