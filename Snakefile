@@ -23,9 +23,6 @@ include: "workflow/rules/combine.smk"
 include: "workflow/rules/figures.smk"
 
 
-CHANNEL = STUDY["scene"].get("scene") == "channel"
-
-
 rule all:
     input:
         [f"{RESULTS}/collapse.nc", f"{RESULTS}/convergence.csv", f"{RESULTS}/figures/pareto.png"]
@@ -37,5 +34,6 @@ rule all:
             f"{RESULTS}/figures/fig13_14_time_series.png",
             f"{RESULTS}/figures/fig12_final_deposits.png",
             f"{RESULTS}/figures/fig10_plastic_strain.png",
-            f"{RESULTS}/figures/fig5_channel.png" if CHANNEL else f"{RESULTS}/figures/fig11_final_runout_height.png",
+            # the paper's figure of the template's final values (Fig. 11 of the column, Fig. 5 of the channel)
+            f"{RESULTS}/figures/{templates.get(STUDY['scene']['scene']).FINAL_FIGURE}.png",
         ],

@@ -16,7 +16,8 @@ ROOT = Path(sphsand.__file__).resolve().parent
 #: a run from a scene to its record; it may use the Lube laws (the column template sizes its domain
 #: by Lube's runout) but nothing else of sphsand.paper, and nothing of sphsand.study
 GENERIC = ("config", "resolve", "scenes", "checks", "materials", "scene_extras", "simulation", "runner",
-           "run_state", "checkpoint", "probes", "fronts", "record", "io", "progress", "plotting")
+           "run_state", "checkpoint", "probes", "fronts", "outputs", "record", "io", "progress", "plotting",
+           "templates", "templates.layout", "templates.column", "templates.channel")
 ALLOWED_PAPER = {"sphsand.paper", "sphsand.paper.lube"}
 
 
@@ -67,7 +68,7 @@ def test_the_graph_is_read_from_the_sources():
     graph = import_graph()
     assert "sphsand.study.collapse" in graph["sphsand.study"]
     assert "sphsand.runner" in reachable(graph, "sphsand.study.execute")
-    assert "sphsand.paper.lube" in graph["sphsand.scenes"]
+    assert "sphsand.paper.lube" in graph["sphsand.templates.column"]
 
 
 def test_no_module_imports_itself_through_others():
@@ -90,3 +91,17 @@ def test_a_run_loads_neither_the_study_nor_the_paper():
             "print(sorted(m for m in sys.modules if m.startswith(('sphsand.study', 'sphsand.paper.'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip().splitlines()[-1] == "['sphsand.paper.lube']"
+
+
+def test_a_template_is_named_only_in_its_module_and_the_schema():
+    """The package asks sphsand.templates, not `if kind == "column"`: a template's name appears as
+    a string only in its own module (and the scene schema, which is not Python)."""
+    from sphsand import templates
+
+    for path in ROOT.rglob("*.py"):
+        if path.parent.name == "templates":
+            continue
+        text = path.read_text()
+        for name in templates.names():
+            for quoted in (f'"{name}"', f"'{name}'"):
+                assert quoted not in text, f"{path.relative_to(ROOT)} spells the template {quoted}"

@@ -5,23 +5,12 @@ are filled (sphsand.scenes.prepare)."""
 
 from __future__ import annotations
 
-from .config import ConfigError, fill_defaults, model_schemas, scene_schema
+from .config import ConfigError, model_schemas, scene_schema, set_away
+from . import templates
 from .materials import parameter_names
 
 #: what a template builds itself: a template scene may not give these
 BUILT = ("bodies", "walls", "domain", "geostatic_stress", "probe")
-
-
-def set_away(block: dict, key: str, schema_block: str) -> bool:
-    """Whether `block` gives `key` a value other than the scene schema's default for it."""
-    prop = scene_schema()["$defs"][schema_block]["properties"][key]
-    if "$ref" in prop:
-        prop = scene_schema()["$defs"][prop["$ref"].rsplit("/", 1)[-1]]
-    default = prop["default"]
-    value = block.get(key, default)
-    if isinstance(default, dict) and isinstance(value, dict):  # a block: compared with its defaults filled
-        return fill_defaults(value, scene_schema(), prop) != fill_defaults(default, scene_schema(), prop)
-    return value != default
 
 
 def refuse_contradictions(raw: dict) -> None:
@@ -35,16 +24,12 @@ def refuse_contradictions(raw: dict) -> None:
             if key in raw:
                 raise ConfigError(f"scene: {key} cannot be given with scene = {kind!r} (the template builds it); "
                                   "allowed: use scene = 'custom' to give bodies, walls, domain, geostatic_stress and probe")
-    for block in ("column", "channel"):
+    for block in templates.names():
         if block in raw and kind != block:
             if kind == "custom":
                 raise ConfigError(f"scene: {block} block given with scene = 'custom' (it would be ignored); allowed: "
                                   f"scene = {block!r} to use the template, or bodies, walls, geostatic_stress and probe")
             raise ConfigError(f"scene: {block} block given with scene = {kind!r}; allowed: {kind}")
-    gate = raw.get("column", {}).get("gate", {})
-    if "speed" in gate and gate.get("mode", scene_schema()["$defs"]["gate"]["properties"]["mode"]["default"]) == "remove":
-        raise ConfigError(f"scene: column.gate.speed = {gate['speed']} contradicts column.gate.mode = "
-                          "'remove' (the gate is removed at once); allowed: speed with mode 'lift' or 'slide'")
     numerics = raw.get("numerics", {})
     if numerics.get("time_step") is not None:
         clash = [k for k in ("cfl", "force_factor", "max_dt") if k in numerics]
@@ -71,9 +56,6 @@ def refuse_contradictions(raw: dict) -> None:
                           "density and specific_gravity, specific_gravity with a model that has an "
                           "initial_void_ratio (" + ", ".join(m for m in model_schemas() if "initial_void_ratio"
                                                              in parameter_names(m)) + ")")
-    if set_away(raw.get("column", {}), "side_walls", "column") and int(raw.get("dimension", 2)) != 3:
-        raise ConfigError(f"scene: column.side_walls = {raw['column']['side_walls']} in 2D (plane strain has no side "
-                          "walls: it would be ignored); allowed: side_walls with dimension: 3")
-    if set_away(raw.get("column", {}), "slab_thickness", "column") and int(raw.get("dimension", 2)) != 3:
-        raise ConfigError(f"scene: column.slab_thickness = {raw['column']['slab_thickness']} in 2D (it would be "
-                          "ignored); allowed: slab_thickness with dimension: 3")
+    template = templates.of_scene(raw)
+    if template is not None:
+        template.checks(raw)

@@ -54,13 +54,13 @@ def _status(study_path: str, results: str | None, brief: bool = False) -> int:
 def _cost_lines(scene, sim) -> str:
     """What `check` says a run will cost: particles, the first time step, the expected steps and
     wall time on one thread (sphsand.cost, with the range measured runs fell in)."""
-    from . import cost
+    from . import cost, templates
 
     config = scene.config
     run = config["run"]
     lines = [f"# {sim.n_material} material particles ({scene.dimension}D), first time step {sim.dt:.3g} s, "
              f"t_end {run['t_end']:g} s"]
-    if config.get("scene") in ("column", "channel"):
+    if templates.of_scene(config) is not None:
         est = cost.estimate(config, float(config["numerics"]["cfl"]))
         low, high = cost.MEASURED_OVER_ESTIMATE
         threads = int(config["numerics"].get("threads", 0) or 1)
@@ -79,12 +79,13 @@ def _template(args) -> int:
     expands into: bodies, walls, domain, initial stress and probe)."""
     import yaml
 
+    from . import templates
     from .config import ConfigError
     from .resolve import resolve
     from .materials import at_rest_coefficient, resolve_material
     from .scenes import as_custom
 
-    block = {"aspect_ratio": args.aspect_ratio} if args.kind == "column" else {"height": args.aspect_ratio * 0.2}
+    block = templates.get(args.kind).cli_block(args.aspect_ratio)
     raw = {"scene": args.kind, "spacing": args.spacing, args.kind: block,
            "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": args.e0}}}
     try:
@@ -95,7 +96,7 @@ def _template(args) -> int:
         print(f"sphsand: invalid option: {exc}", file=sys.stderr)
         return 2
     from .record import characteristic_time
-    from .scenes import OUTPUT_INTERVAL_TC, REST_HOLD_TC, T_END_TC
+    from .templates.layout import OUTPUT_INTERVAL_TC, REST_HOLD_TC, T_END_TC
 
     print(f"# sphsand {args.kind} template, every default filled in (tc = sqrt(hi/g) = {characteristic_time(scene):.4g} s): "
           f"run.t_end = {T_END_TC:g} tc, output every {OUTPUT_INTERVAL_TC:g} tc, rest hold {REST_HOLD_TC:g} tc;\n"
@@ -203,6 +204,7 @@ def _check_options(args) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from . import templates
     from ._version import __version__
 
     parser = argparse.ArgumentParser(prog="sphsand", description=__doc__.splitlines()[0],
@@ -227,7 +229,7 @@ def main(argv: list[str] | None = None) -> int:
     p_template = sub.add_parser("template", help="print a column or channel template with every default it sets",
                                 description="Print the scene a template builds, with every default filled in, "
                                             "as YAML to start a scene of one's own from.")
-    p_template.add_argument("kind", choices=["column", "channel"])
+    p_template.add_argument("kind", choices=list(templates.names()))
     p_template.add_argument("--aspect-ratio", type=float, default=1.0, help="a = hi/di (channel: height / 0.2 m)")
     p_template.add_argument("--spacing", type=float, default=0.005, help="particle spacing (m)")
     p_template.add_argument("--e0", type=float, default=0.95, help="SIMSAND initial void ratio")

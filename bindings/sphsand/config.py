@@ -172,3 +172,15 @@ def load(source: str | Path | Mapping[str, Any]) -> dict:
     config = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
     validate(config)
     return fill_defaults(config)
+
+
+def set_away(block: dict, key: str, schema_block: str) -> bool:
+    """Whether `block` gives `key` a value other than the scene schema's default for it."""
+    prop = scene_schema()["$defs"][schema_block]["properties"][key]
+    if "$ref" in prop:
+        prop = scene_schema()["$defs"][prop["$ref"].rsplit("/", 1)[-1]]
+    default = prop["default"]
+    value = block.get(key, default)
+    if isinstance(default, dict) and isinstance(value, dict):  # a block: compared with its defaults filled
+        return fill_defaults(value, scene_schema(), prop) != fill_defaults(default, scene_schema(), prop)
+    return value != default

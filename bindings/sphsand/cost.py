@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import math
 
+from . import templates
+
 STEPS_AT_A1 = 62_000  #: steps to rest of an a = 1 column at di/dx = 50 and cfl = 0.2
 SECONDS_PER_PARTICLE_STEP = 1.8e-6  #: one core, cfl 0.2
 SECONDS_PER_STEP = 0.06e-3  #: the per-step overhead of a small run
@@ -44,19 +46,11 @@ def estimate(scene: dict, cfl: float, aspect: float | None = None) -> dict:
     gives it, `scene` = column or channel); `cfl` the scene's factor (its default filled)."""
     dx = float(scene.get("spacing", 0.005))
     dimension = int(scene.get("dimension", 2))
-    if scene.get("scene") == "channel":
-        ch = scene.get("channel", {})
-        length = float(ch.get("length", 0.2))
-        height = float(ch.get("height", (aspect or 1.0) * length))
-        particles, base, aspect = length * height / dx ** 2, length, height / length
-    else:
-        column = scene.get("column", {})
-        di = float(column.get("base_length", 0.1))
-        aspect = float(column.get("aspect_ratio", aspect or 1.0))
-        particles, base = aspect * (di / dx) ** 2, di
+    template = templates.get(scene.get("scene", templates.column.NAME))
+    particles, base, aspect = template.cost_shape(scene.get(template.NAME, {}), dx, aspect)
     cost_particles = particles
     if dimension == 3:
-        across = float(scene.get("column", {}).get("slab_thickness", 0.05)) / dx
+        across = float(scene.get(template.NAME, {}).get("slab_thickness", 0.05)) / dx
         particles *= across
         cost_particles = particles * PARTICLE_STEP_COST_3D
     steps = STEPS_AT_A1 * aspect ** 0.64 * (base / dx) / 50.0 * (0.2 / cfl) * math.sqrt(base / 0.1)

@@ -6,7 +6,7 @@ import os
 from snakemake.exceptions import WorkflowError
 
 import sphsand
-from sphsand import ConfigError
+from sphsand import ConfigError, templates
 from sphsand.study import figure_points, grid_points, job_priorities, ladder, load_study, point_paths, runtime_minutes
 
 try:

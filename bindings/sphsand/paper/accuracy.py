@@ -85,11 +85,12 @@ def for_scene(scene) -> dict | None:
     """The expected error of a resolved scene, or None where the study says nothing (not the
     column template with SIMSAND on its default base and numerics)."""
     from ..config import fill_defaults
+    from ..templates import column  # the table was measured on the column template
 
     config = scene.config
-    if config.get("scene") != "column" or config["material"]["model"] != "simsand" or int(config["dimension"]) != 2:
+    if config.get("scene") != column.NAME or config["material"]["model"] != "simsand" or int(config["dimension"]) != 2:
         return None
-    if config["column"].get("base", {}).get("condition", "no_slip") != "no_slip":
+    if config[column.NAME].get("base", {}).get("condition", "no_slip") != "no_slip":
         return None
     defaults = fill_defaults({})["numerics"]
     physics = ("kernel", "h_over_dx", "cfl", "viscosity_alpha", "viscosity_beta", "viscosity_wave_speed_floor",
@@ -98,8 +99,7 @@ def for_scene(scene) -> dict | None:
                "gradient_correction", "correction_floor", "damping")
     if any(config["numerics"].get(k) != defaults[k] for k in physics):
         return None
-    col = config["column"]
-    return expected_error(float(col["aspect_ratio"]), float(col["base_length"]) / float(config["spacing"]))
+    return expected_error(column.grid_point(config), column.reference_length(config[column.NAME]) / float(config["spacing"]))
 
 
 def attach(ds, scene):

@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from .. import templates
 from ..config import fill_defaults
 from ..study.collapse import finest
 from ..study.ensemble import standard_error
@@ -52,12 +53,12 @@ SMOOTHING = 0.25
 def reference_length(ds: xr.Dataset) -> float:
     """di of the study's scene (m): the column's base length, the channel's length, or a custom
     scene's probe reference length."""
-    scene = dict(json.loads(ds.attrs.get("study", "{}")).get("scene", {"scene": "column"}))
-    if scene.get("scene", "custom") == "custom":
+    scene = dict(json.loads(ds.attrs.get("study", "{}")).get("scene", {"scene": templates.column.NAME}))
+    template = templates.of_scene(scene)
+    if template is None:
         return float(scene["probe"]["reference_length"])
-    block = "channel" if scene.get("scene") == "channel" else "column"
-    scene.setdefault(block, {})  # the template's block with its defaults filled
-    return float(fill_defaults(scene)[block]["length" if block == "channel" else "base_length"])
+    scene.setdefault(template.NAME, {})  # the template's block with its defaults filled
+    return template.reference_length(fill_defaults(scene)[template.NAME])
 
 
 def _ok(ds: xr.Dataset, a: float, e0: float) -> bool:
@@ -209,7 +210,7 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
     """One row per claim: what the paper says, the criterion, what was measured, and how many
     of the slices it applies to meet it."""
     study = json.loads(ds.attrs.get("study", "{}"))
-    channel = study.get("scene", {}).get("scene") == "channel"
+    channel = study.get("scene", {}).get("scene") == templates.channel.NAME  # the paper's Fig. 5
     m = column_measures(ds)  # of the finest rung on a ladder
     rows = []
 
@@ -241,7 +242,8 @@ def claims(ds: xr.Dataset) -> pd.DataFrame:
             " / ".join(f"{v:.3f}" for v in m.sort_values("e0").runout_final), met, total, misses, met_wide, verdicts)
         return pd.DataFrame(rows)
     n = len(m)
-    gate = fill_defaults({**study.get("scene", {}), "column": study.get("scene", {}).get("column", {})})["column"].get("gate", {})
+    column = templates.column.NAME
+    gate = fill_defaults({**study.get("scene", {}), column: study.get("scene", {}).get(column, {})})[column].get("gate", {})
     gate_note = {"lift": f"gate lifted at {gate.get('speed')} m/s",
                  "slide": f"gate slid away at {gate.get('speed')} m/s (the paper lifted its plate)"}.get(
                      gate.get("mode"), "gate removed at once (the paper lifted its plate)")

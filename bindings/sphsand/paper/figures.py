@@ -122,7 +122,7 @@ def fig12(paths, out):
         if "position" not in r or int(r.attrs.get("failed", 0)):
             continue
         pos = r.position.isel(snapshot=-1).values
-        di = json.loads(r.attrs["scene"]).get("column", {}).get("base_length", 0.1)
+        di = float(json.loads(r.attrs["scene"]).get("probe", {}).get("reference_length", 0.1))
         xs, zs = free_surface(pos[:, 0], pos[:, -1], json.loads(r.attrs["scene"])["spacing"])
         ax.plot(xs / di, zs / di, label=f"e0 = {e0:g}")
         ax.set(title=f"a = {a:g}", ylabel="z/di")

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import xarray as xr
 
-from .. import io, runner
+from .. import io, runner, templates
 from ..paper import accuracy
 from ..resolve import resolve
 from .spec import grid_scene, point_label
@@ -49,9 +49,7 @@ def record_point(ds: xr.Dataset) -> tuple:
                 float(ds["aspect_ratio"]), float(ds["e0"]))
     scene = json.loads(ds.attrs["scene"])
     e0 = float(scene["material"]["parameters"]["initial_void_ratio"])
-    if scene.get("scene") == "channel":
-        return None, float(scene["channel"]["height"]) / float(scene["channel"]["length"]), e0
-    return None, float(scene["column"]["aspect_ratio"]), e0
+    return None, templates.get(scene["scene"]).grid_point(scene), e0
 
 
 def point_paths(results: str | Path, label: str) -> dict[str, str]:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import yaml
 
-from .. import io
+from .. import io, templates
 from ..config import ConfigError, fill_defaults, model_schemas, read_yaml, validate
 from ..materials import parameter_names
 from ..resolve import resolve
@@ -50,7 +50,8 @@ def grid_points(study: dict) -> dict:
 
 
 # the grid's own axes: a dotted key may not set them
-GRID_AXES = ("column.aspect_ratio", "channel.height", "material.parameters.initial_void_ratio")
+GRID_AXES = (*(f"{t.NAME}.{t.GRID_KEY}" for t in templates.TEMPLATES.values()),
+             "material.parameters.initial_void_ratio")
 # the dimensions of a study's combined record; a grid point's own record carries each with one element
 GRID_DIMS = io.GRID_DIMS
 
@@ -93,16 +94,14 @@ def grid_scene(study: dict, a: float, e0: float, variant: str | None = None) -> 
                 scene[key] = v[key]
         if "numerics" in v:
             scene["numerics"] = {**scene.get("numerics", {}), **v["numerics"]}
-        for block in ("column", "channel"):  # the template's block, key by key (base, gate, walls)
+        for block in templates.names():  # the template's block, key by key (base, gate, walls)
             if block in v:
                 scene[block] = {**scene.get(block, {}), **copy.deepcopy(v[block])}
         for path, value in v.get("set", {}).items():
             set_dotted(scene, path, value)
-    if scene["scene"] == "column":
-        scene.setdefault("column", {})["aspect_ratio"] = float(a)
-    elif scene["scene"] == "channel":  # the grid's a = height / length of the block
-        channel = scene.setdefault("channel", {})
-        channel["height"] = float(a) * float(channel.get("length", 0.2))
+    template = templates.of_scene(scene)
+    if template is not None:  # the grid's a, as the template reads it
+        template.set_grid_point(scene, a)
     mat = scene.setdefault("material", {})
     if "initial_void_ratio" in parameter_names(mat.get("model", "")):
         mat.setdefault("parameters", {})["initial_void_ratio"] = float(e0)
@@ -190,8 +189,9 @@ def load_study(source, schema: str | Path | None = None) -> dict:
     validate(study, schema=schema, what="study")
     study = fill_defaults(study, schema)
     template = study["scene"].get("scene")
-    if template not in ("column", "channel"):
-        raise ConfigError(f"study: scene.scene = {template!r}; allowed: 'column' or 'channel' (a study varies "
+    if template not in templates.names():
+        allowed = " or ".join(map(repr, templates.names()))
+        raise ConfigError(f"study: scene.scene = {template!r}; allowed: {allowed} (a study varies "
                           "the template's aspect ratio; a custom scene has none)")
     model = study["scene"].get("material", {}).get("model")
     if "initial_void_ratio" not in parameter_names(model or ""):

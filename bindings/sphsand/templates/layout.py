@@ -1,0 +1,145 @@
+"""What every template builds from its geometry: the body on the lattice, the walls (base, back
+wall, the gate or moving wall, the symmetry planes of a 3D slab), the domain, the run in units
+of tc, the geostatic stress and the probe (Yin et al. 2018; docs/scenes.md, *Templates*).
+
+Walls (the back wall, the gate, the channel's walls, the paper's rigid plates) carry Coulomb
+friction mu = tan(phi_c / 2) (0.28 for Toyoura sand, as in the paper) unless overridden; the
+base is the paper's fixed base unless the template's `base` block says otherwise. The walls
+reach past the corners, and the domain past the walls, by the dummy layers of the coarsest
+spacing a template allows (4 particles across), in metres: the scene a template expands into
+does not depend on its spacing (docs/method.md, *Walls*).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .. import materials
+from ..config import ConfigError, fill_defaults, scene_schema
+
+# the run a template sets, in units of tc = sqrt(hi / g) (Lube et al. 2005 find rest by about 3 tc)
+T_END_TC, OUTPUT_INTERVAL_TC, REST_HOLD_TC = 8.0, 0.05, 0.25
+#: dummy layers of the coarsest allowed spacing the walls reach past the corners
+MARGIN_LAYERS = 3
+
+#: what every template sets where the schema's default would not do (docs/scenes.md lists it)
+DEFAULTS = {
+    "run.t_end": f"{T_END_TC:g} tc",
+    "run.output_interval": f"{OUTPUT_INTERVAL_TC:g} tc",
+    "run.geostatic": "on, with its defaults",
+    "run.rest": f"on, hold_time {REST_HOLD_TC:g} tc",
+}
+
+
+@dataclass
+class Layout:
+    """A template's geometry: the material's rectangle `length` x `height` (m) from the corner of
+    the back wall and the base, the runout room beyond it (in lengths), the base's and the side
+    planes' conditions, the walls' friction, di and hi of the normalisation, and the moving wall
+    (`moving_wall(length, height, margin, x_end, normal) -> (name, keyword arguments of wall)`)."""
+
+    length: float
+    height: float
+    reference_length: float
+    initial_height: float
+    runout_room: float
+    base: dict
+    sides: dict
+    wall_friction: float
+    moving_wall: Callable
+    thickness: float = 0.0
+
+
+def friction_default(material: dict) -> float:
+    """tan(phi_c / 2), the paper's plate friction, of a resolved material (0 without a friction angle)."""
+    phi = materials.critical_friction_angle(material)
+    return math.tan(math.radians(phi) / 2) if phi > 0 else 0.0
+
+
+def wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw) -> dict:
+    w = {"name": name, "normal": normal, "span": [a, b], "condition": condition, "role": role, **kw}
+    if condition == "coulomb":  # a friction is meaningful for a Coulomb wall only
+        w["friction"] = friction
+    return fill_defaults(w, scene_schema(), scene_schema()["$defs"]["wall"])
+
+
+def boundary(block: dict, key: str, kind: str, mu_default: float) -> dict:
+    """The condition of the template's `key` boundary, `base` (the paper's fixed base by default)
+    or `side_walls` (the paper's symmetry planes by default); a friction is meaningful for a
+    Coulomb one only, and defaults to the plates' tan(phi_c / 2)."""
+    spec = fill_defaults(block.get(key, {}), scene_schema(), scene_schema()["$defs"][key])
+    if "friction" in spec and spec["condition"] != "coulomb":
+        raise ConfigError(f"scene: {kind}.{key}.friction = {spec['friction']} contradicts {kind}.{key}.condition = "
+                          f"{spec['condition']!r} (no friction law on that boundary); allowed: friction with "
+                          "condition 'coulomb'")
+    if spec["condition"] == "coulomb":
+        spec.setdefault("friction", mu_default)
+    block[key] = spec
+    return spec
+
+
+def run_defaults(run: dict, tc: float) -> None:
+    """The template's run, where the scene does not give it: t_end, the output interval and the
+    rest hold in units of tc, and the geostatic stage (its keys' defaults are the schema's)."""
+    run.setdefault("t_end", T_END_TC * tc)
+    run.setdefault("output_interval", OUTPUT_INTERVAL_TC * tc)
+    run.setdefault("geostatic", {})
+    run.setdefault("rest", {"hold_time": REST_HOLD_TC * tc})
+
+
+def build(config: dict, layout: Layout, kind: str, material: dict, dim: int) -> None:
+    """Writes into `config` what the layout makes: bodies, walls, domain, the run's defaults,
+    geostatic_stress and probe (the scene as a custom one would write it)."""
+    dx = float(config["spacing"])
+    length, height, thickness = layout.length, layout.height, layout.thickness
+    if length < 4 * dx or height < 4 * dx:
+        raise ConfigError(
+            f"scene: spacing = {dx} leaves fewer than 4 particles across the {kind} "
+            f"({length} x {height} m); allowed: spacing <= {min(length, height) / 4:.4g}"
+        )
+    coarsest = min(length, height) / 4.0
+    margin = MARGIN_LAYERS * coarsest
+    x_end = length * (1.0 + layout.runout_room)
+    top = height * 1.5 + margin
+    lower2, upper2 = [-margin - coarsest, -margin - coarsest], [x_end + margin, top + 0.5 * height]
+    if dim == 2:
+        body = {"box": {"lower": [0.0, 0.0], "upper": [length, height]}}
+        domain = {"lower": lower2, "upper": upper2}
+    else:
+        body = {"box": {"lower": [0.0, 0.0, 0.0], "upper": [length, thickness, height]}}
+        domain = {"lower": [lower2[0], -margin - coarsest, lower2[1]],
+                  "upper": [upper2[0], thickness + margin + coarsest, upper2[1]]}
+
+    def span(x0, z0, x1, z1):
+        if dim == 2:
+            return [x0, z0], [x1, z1]
+        return [x0, -margin, z0], [x1, thickness + margin, z1]
+
+    def normal(nx, nz):
+        return [nx, nz] if dim == 2 else [nx, 0.0, nz]
+
+    base, sides, mu_wall = layout.base, layout.sides, layout.wall_friction
+    walls = [
+        wall("base", normal(0, 1), *span(-margin, 0.0, x_end, 0.0), base.get("friction", 0.0),
+             condition=base["condition"]),
+        wall("back", normal(1, 0), *span(0.0, 0.0, 0.0, top), mu_wall),
+    ]
+    name, moving = layout.moving_wall(length, height, margin, x_end, normal)
+    walls.append(wall(name, normal(-1, 0), *span(length, 0.0, length, top), mu_wall, role="gate", **moving))
+    if dim == 3:
+        for plane, y, ny in (("symmetry_front", 0.0, 1.0), ("symmetry_back", thickness, -1.0)):
+            walls.append(wall(plane, [0.0, ny, 0.0], [-margin, y, -margin], [x_end, y, top],
+                              sides.get("friction", 0.0), condition=sides["condition"]))
+    config["bodies"] = [body]
+    config["walls"] = walls
+    config["domain"] = domain
+    g = float(np.linalg.norm(config["gravity"]))
+    hi, di = layout.initial_height, layout.reference_length
+    tc = math.sqrt(hi / g) if g > 0 else 1.0
+    run_defaults(config.setdefault("run", {}), tc)
+    config["geostatic_stress"] = {"surface": height, "k0": materials.at_rest_coefficient(material)}
+    config["probe"] = {"origin": [0.0] * dim, "flow_axis": "x", "reference_length": di, "initial_height": hi}
