@@ -15,7 +15,9 @@ grid:
 variants:
   - {name: dx10, spacing: 0.010}
   - {name: dx5, spacing: 0.005}
-  - {name: dx4, spacing: 0.004}
+  # 4 mm is not a whole number of spacings across the a = 0.5 and 1.5 columns (12.5 and 37.5 rows)
+  - {name: dx4, spacing: 0.004, aspect_ratio: [7.0]}
+  - {name: dx3.125, spacing: 0.003125}
   - {name: dx2.5, spacing: 0.0025}
   - {name: dx2, spacing: 0.002}
   - {name: dx1.25, spacing: 0.00125, aspect_ratio: [1.5]}

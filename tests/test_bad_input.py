@@ -51,6 +51,10 @@ SCENES = [
     ("unknown key in column", ["column", "width"], 0.1, ["width", "aspect_ratio", "base_length"]),
     ("dimension 4", ["dimension"], 4, ["dimension", "4", "one of 2, 3"]),
     ("negative t_end", ["run", "t_end"], -1.0, ["run.t_end", "-1.0", "> 0"]),
+    ("column not a whole number of rows", ["column", "aspect_ratio"], 2.05,
+     ["spacing = 0.01", "20.5 spacings", "whole rows", "0.21 m", "column.aspect_ratio = 2)", "column.aspect_ratio = 2.1)"]),
+    ("base not a whole number of rows", ["column", "base_length"], 0.105,
+     ["10.5 spacings", "column.base_length = 0.1)", "column.base_length = 0.11)"]),
 ]
 
 STUDIES = [
@@ -61,6 +65,7 @@ STUDIES = [
     ("study unknown key", ["cores"], 2, ["cores", "allowed", "threads"]),
     ("study name with a path", ["name"], "a/b", ["name", "a/b", "A-Za-z0-9_-"]),
     ("study point too coarse", ["scene", "spacing"], 0.03, ["grid point a = 1", "spacing = 0.03", "fewer than 4"]),
+    ("study point not on the lattice", ["grid", "aspect_ratio"], [1.0, 2.05], ["grid point a = 2.05", "20.5 spacings"]),
     ("study scene unknown model", ["scene", "material"], {"model": "hypoplastic"}, ["material.model", "hypoplastic", "simsand"]),
 ]
 
@@ -187,3 +192,18 @@ def test_check_applies_the_runs_start_up_checks_and_states_the_cost(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "material particles" in r.stderr and "first time step" in r.stderr
     assert "steps to rest" in r.stderr and "s of wall time on 1 thread" in r.stderr
+
+
+def test_a_template_takes_a_spacing_that_divides_its_sides_and_a_custom_box_is_told(caplog):
+    """a = 7 at 4 mm is 175 rows and resolves; a = 1.5 at 4 mm would be 37.5 (filled as 38: the
+    column of a = 1.52), refused above; a custom box of 37.5 spacings is filled to whole rows with
+    a warning that says how high."""
+    scene = resolve(changed(changed(COLUMN, ["column", "aspect_ratio"], 7.0), ["spacing"], 0.004))
+    assert scene.derived["n_particles"] == 25 * 175
+    box = {"scene": "custom", "spacing": 0.004, "bodies": [{"box": {"lower": [0.0, 0.0], "upper": [0.1, 0.15]}}],
+           "material": {"model": "linear_elastic", "density": 2000.0,
+                        "parameters": {"youngs_modulus": 1e6, "poisson_ratio": 0.3}},
+           "domain": {"lower": [-0.1, -0.1], "upper": [0.3, 0.3]}}
+    with caplog.at_level("WARNING", logger="sphsand"):
+        resolve(box)
+    assert "37.5" in caplog.text and "0.152" in caplog.text

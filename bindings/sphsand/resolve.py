@@ -8,6 +8,7 @@ afterwards every scene is a set of bodies and walls.
 from __future__ import annotations
 
 import copy
+import logging
 import math
 from pathlib import Path
 from dataclasses import dataclass, field
@@ -18,6 +19,7 @@ from . import _core, scene_extras, scenes
 from .checks import BUILT
 from .config import ConfigError, read_yaml
 
+log = logging.getLogger("sphsand")
 
 
 @dataclass
@@ -37,7 +39,10 @@ def _check_output_times(config: dict) -> None:
                           "never be written; allowed: snapshot times in [0, run.t_end]")
 
 
-def _lattice(lower, upper, dx, where: str, max_particles: int | None = None) -> np.ndarray:
+def _lattice(lower, upper, dx, where: str, max_particles: int | None = None, warn_partial: bool = True) -> np.ndarray:
+    """The lattice points (k + 1/2) dx from `lower`, a whole number of rows along each axis (the
+    nearest to the box's side; a side that is not a whole number of spacings is filled to it,
+    with a warning: a template refuses such a spacing, sphsand.templates.layout)."""
     lower, upper = np.asarray(lower, float), np.asarray(upper, float)
     counts = np.rint((upper - lower) / dx).astype(int)
     if np.any(upper <= lower):
@@ -54,6 +59,10 @@ def _lattice(lower, upper, dx, where: str, max_particles: int | None = None) -> 
             f"{max_particles:,} (memory: about 1.5 kB per particle in 2D, 6 kB in 3D); allowed: a coarser "
             "spacing, or raise numerics.max_particles"
         )
+    partial = np.abs((upper - lower) / dx - counts) > 1e-3
+    if np.any(partial) and warn_partial:
+        log.warning("scene: %s: its sides %s are %s spacings: the lattice fills %s m (whole rows)", where,
+                    (upper - lower).tolist(), ((upper - lower) / dx).round(3).tolist(), (counts * dx).tolist())
     axes = [lower[d] + (np.arange(counts[d]) + 0.5) * dx for d in range(len(lower))]
     grid = np.meshgrid(*axes, indexing="ij")
     return np.stack([g.ravel() for g in grid], axis=1)
@@ -115,7 +124,7 @@ def _bodies(config: dict, dim: int, dx: float) -> tuple[np.ndarray, np.ndarray]:
             c = np.array(_vector(body["disc"]["centre"], dim, f"bodies[{k}].disc.centre"))
             r = float(body["disc"]["radius"])
             lo, hi = (c - r).tolist(), (c + r).tolist()
-            x = _lattice(lo, hi, dx, f"bodies[{k}].disc", limit)
+            x = _lattice(lo, hi, dx, f"bodies[{k}].disc", limit, warn_partial=False)  # the disc is cut from it
             r_in = float(body["disc"].get("inner_radius", 0.0))
             if r_in >= r:
                 raise ConfigError(f"scene: bodies[{k}].disc.inner_radius = {r_in} must be below radius = {r}")

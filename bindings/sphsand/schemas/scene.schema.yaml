@@ -14,7 +14,7 @@ properties:
     enum: [custom, column, channel]
     default: custom
   dimension: {enum: [2, 3], default: 2, description: "2 = plane strain, 3 = 3D"}
-  spacing: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 1, description: "initial particle spacing dx (m)"}
+  spacing: {unit: "m", type: number, exclusiveMinimum: 0, maximum: 1, description: "initial particle spacing dx (m); a template refuses one that does not divide the sides of its material (the lattice fills whole rows), a custom box is filled to the nearest whole number of rows"}
   gravity:
     unit: "m/s^2"
     type: array

@@ -39,7 +39,10 @@ def expand(config: dict, material: dict, dim: int) -> Layout:
     return Layout(length=length, height=height, reference_length=length, initial_height=height,
                   runout_room=float(ch["runout_room"]), base=base, sides={"condition": "free_slip"},
                   wall_friction=mu_wall, moving_wall=_moving_wall(float(ch["wall_speed"])),
-                  thickness=0.05 if dim == 3 else 0.0)
+                  thickness=0.05 if dim == 3 else 0.0,
+                  size_keys={"length": lambda size: f"channel.length = {size:.6g}",
+                             "height": lambda size: f"channel.height = {size:.6g}",
+                             "thickness": lambda size: "a 3D channel's slab is 0.05 m"})
 
 
 def set_grid_point(scene: dict, a: float) -> None:

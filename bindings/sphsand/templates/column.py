@@ -66,7 +66,10 @@ def expand(config: dict, material: dict, dim: int) -> Layout:
     col["gate"] = {"mode": "remove"} if gate["mode"] == "remove" else gate
     thickness = float(col.get("slab_thickness", 0.05)) if dim == 3 else 0.0
     return Layout(length=di, height=hi, reference_length=di, initial_height=hi, runout_room=room, base=base,
-                  sides=sides, wall_friction=mu_wall, moving_wall=_moving_gate(gate), thickness=thickness)
+                  sides=sides, wall_friction=mu_wall, moving_wall=_moving_gate(gate), thickness=thickness,
+                  size_keys={"length": lambda size: f"column.base_length = {size:.6g}",
+                             "height": lambda size: f"column.aspect_ratio = {size / di:.6g}",
+                             "thickness": lambda size: f"column.slab_thickness = {size:.6g}"})
 
 
 def set_grid_point(scene: dict, a: float) -> None:

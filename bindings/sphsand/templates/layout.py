@@ -13,7 +13,7 @@ does not depend on its spacing (docs/method.md, *Walls*).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -52,6 +52,8 @@ class Layout:
     wall_friction: float
     moving_wall: Callable
     thickness: float = 0.0
+    #: {side: f(size) -> the template's keys at the values that give that size}, for the errors
+    size_keys: dict = field(default_factory=dict)
 
 
 def friction_default(material: dict) -> float:
@@ -101,6 +103,7 @@ def build(config: dict, layout: Layout, kind: str, material: dict, dim: int) -> 
             f"scene: spacing = {dx} leaves fewer than 4 particles across the {kind} "
             f"({length} x {height} m); allowed: spacing <= {min(length, height) / 4:.4g}"
         )
+    _refuse_partial_rows(layout, kind, dx, dim)
     coarsest = min(length, height) / 4.0
     margin = MARGIN_LAYERS * coarsest
     x_end = length * (1.0 + layout.runout_room)
@@ -143,3 +146,35 @@ def build(config: dict, layout: Layout, kind: str, material: dict, dim: int) -> 
     run_defaults(config.setdefault("run", {}), tc)
     config["geostatic_stress"] = {"surface": height, "k0": materials.at_rest_coefficient(material)}
     config["probe"] = {"origin": [0.0] * dim, "flow_axis": "x", "reference_length": di, "initial_height": hi}
+
+
+#: how far from a whole number of spacings a side of the material may be (in spacings)
+ROW_TOLERANCE = 1e-3
+
+
+def _nearest_spacings(sides: list[float], dx: float) -> list[float]:
+    """The two spacings nearest dx (one above, one below) that divide every side a whole number
+    of times (the sides' greatest common divisor in micrometres, divided by whole numbers)."""
+    common = math.gcd(*(int(round(s * 1e6)) for s in sides))
+    k = max(1, math.floor(common * 1e-6 / dx))
+    return [common * 1e-6 / n for n in (k, k + 1)]
+
+
+def _refuse_partial_rows(layout: Layout, kind: str, dx: float, dim: int) -> None:
+    """The lattice fills whole rows: a side of the material that is not a whole number of
+    spacings would be filled to the nearest whole number, another column than the one asked for
+    (a = 1.5 at 4 mm: 37.5 rows filled as 38, a = 1.52). Refused, with the spacings and sizes
+    that would do."""
+    sides = {"length": layout.length, "height": layout.height}
+    if dim == 3:
+        sides["thickness"] = layout.thickness
+    for side, size in sides.items():
+        count = size / dx
+        if abs(count - round(count)) > ROW_TOLERANCE:
+            below, above = math.floor(count) * dx, math.ceil(count) * dx
+            spacings = " or ".join(f"{s:.6g}" for s in _nearest_spacings(list(sides.values()), dx))
+            raise ConfigError(
+                f"scene: spacing = {dx:g} m fills the {kind}'s {side} of {size:.6g} m with {count:.6g} spacings; "
+                f"the lattice needs whole rows (it would fill {round(count) * dx:.6g} m); allowed: a spacing that "
+                f"divides every side of the {kind} ({spacings} m), or a {side} of {below:.6g} m "
+                f"({layout.size_keys[side](below)}) or {above:.6g} m ({layout.size_keys[side](above)})")
