@@ -38,25 +38,16 @@ py::dict model_parameters() {
 }
 
 Numerics numerics(const py::dict& d) {
+  // every key is required: the defaults are the schema's, filled by the Python boundary
   Numerics n;
   n.kernel = kernel_from_name(need(d, "kernel").cast<std::string>());
-  n.h_over_dx = num(d, "h_over_dx");
-  n.cfl = num(d, "cfl");
-  n.force_factor = num(d, "force_factor");
-  n.max_dt = num_or(d, "max_dt", std::numeric_limits<Real>::infinity());
-  n.time_step = num_or(d, "time_step", 0.0);
-  n.viscosity_alpha = num(d, "viscosity_alpha");
-  n.viscosity_beta = num(d, "viscosity_beta");
-  n.viscosity_wave_speed_floor = num(d, "viscosity_wave_speed_floor");
-  n.viscosity_shear_switch = need(d, "viscosity_shear_switch").cast<bool>();
-  n.artificial_stress = need(d, "artificial_stress").cast<bool>();
-  n.artificial_stress_epsilon = num(d, "artificial_stress_epsilon");
-  n.artificial_stress_exponent = num(d, "artificial_stress_exponent");
-  n.gradient_correction = need(d, "gradient_correction").cast<bool>();
-  n.correction_floor = num_or(d, "correction_floor", 0.2);
-  n.damping = num(d, "damping");
+  Numerics::for_each_number([&](const char* key, auto member) { n.*member = num(d, key); });
+  Numerics::for_each_switch([&](const char* key, auto member) { n.*member = need(d, key).cast<bool>(); });
   n.sort_interval = static_cast<int>(num(d, "sort_interval"));
-  n.neighbour_skin = num(d, "neighbour_skin");
+  // null in the schema: no bound, and the adaptive step
+  const py::object max_dt = need(d, "max_dt");
+  n.max_dt = max_dt.is_none() ? std::numeric_limits<Real>::infinity() : max_dt.cast<Real>();
+  n.time_step = num_or(d, "time_step", 0.0);
   return n;
 }
 

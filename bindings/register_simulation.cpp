@@ -2,6 +2,7 @@
 // Particle fields are NumPy views of the engine's storage (no copy), kept alive by the object.
 #include <Python.h>
 
+#include <string_view>
 #include <utility>
 
 #include "convert.hpp"
@@ -49,20 +50,14 @@ py::array view(M& m, std::ptrdiff_t rows, py::handle owner) {
   }
 }
 
-/// The evolving material fields by the names Python sees: one list for the live views, the
-/// checkpoint's restore and `_core.particle_fields`.
+/// The evolving material fields by the names Python sees: the particles' one list
+/// (Particles::for_each_field) less `wall`, which is -1 on every material row. It serves the
+/// live views, the checkpoint's restore and `_core.particle_fields`.
 template <int D, class F>
 void for_each_field(F&& f) {
-  f("position", &Particles<D>::position);
-  f("velocity", &Particles<D>::velocity);
-  f("acceleration", &Particles<D>::acceleration);
-  f("stress", &Particles<D>::stress);
-  f("density", &Particles<D>::density);
-  f("mass", &Particles<D>::mass);
-  f("state", &Particles<D>::state);
-  f("wave_speed", &Particles<D>::wave_speed);
-  f("viscosity_switch", &Particles<D>::viscosity_switch);
-  f("id", &Particles<D>::id);
+  Particles<D>::for_each_field([&f](const char* name, auto member) {
+    if (std::string_view(name) != "wall") f(name, member);
+  });
 }
 
 /// Live NumPy views of the material rows of each particle field (current storage order; `id`

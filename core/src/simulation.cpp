@@ -58,12 +58,8 @@ Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
   wall_friction_shear_.setZero(n_total - n_soil, D);
   wall_sticks_.assign(n_total - n_soil, 0);
   wall_velocity_.assign(s.walls.size(), Vec<D>::Zero());
-  power_stress_.setZero(n_soil);
+  book_.resize(n_soil);
   contact_loss_.setZero(n_soil);
-  power_viscous_.setZero(n_soil);
-  power_friction_.setZero(n_soil);
-  power_damping_.setZero(n_soil);
-  power_wall_.setZero(n_soil);
   with_kernel<D>(s.numerics.kernel, h_, [&](const auto& k) { w_dx_ = k.value(s.spacing); });
   update_walls_activity();
   verlet_.configure(2.0 * h_, s.numerics.neighbour_skin * 2.0 * h_);
@@ -257,28 +253,23 @@ void Simulation<D>::step() {
 }
 
 template <int D>
-std::array<double, 6> Simulation<D>::step_power() const {
+std::array<double, 1 + kPowers> Simulation<D>::step_power() const {
   // the stress power with sigma^n and D^{n+1/2}, and the powers the force loop booked per particle
-  return reduce_sums<6>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 6>& acc) {
+  return reduce_sums<1 + kPowers>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1 + kPowers>& acc) {
     const MatD<D> Li = Eigen::Map<const MatD<D>>(grad_v_.data() + D * D * i).transpose();
     const MatD<D> s = to_matrix(p_.sigma(i)).template topLeftCorner<D, D>();
     acc[0] += p_.mass[i] / p_.density[i] * (s.cwiseProduct(0.5 * (Li + Li.transpose()))).sum();
-    acc[1] -= power_stress_[i];
-    acc[2] -= power_viscous_[i];
-    acc[3] -= power_friction_[i];
-    acc[4] -= power_damping_[i];
-    acc[5] += power_wall_[i];
+    for (int k = 0; k < kPowers; ++k) {
+      const auto& entry = EnergyBook::kEntries[k];
+      acc[1 + k] += entry.sign * book_[entry.power][i];
+    }
   });
 }
 
 template <int D>
-void Simulation<D>::book_energy(const std::array<double, 6>& power, Real kick) {
+void Simulation<D>::book_energy(const std::array<double, 1 + kPowers>& power, Real kick) {
   ledger_.internal += dt_ * power[0];
-  ledger_.stress += kick * power[1];
-  ledger_.viscous += kick * power[2];
-  ledger_.friction += kick * power[3];
-  ledger_.damping += kick * power[4];
-  ledger_.wall += kick * power[5];
+  for (int k = 0; k < kPowers; ++k) ledger_.*EnergyBook::kEntries[k].term += kick * power[1 + k];
   ledger_.contact += reduce_sums<1>(0, p_.n_soil, [&](std::ptrdiff_t i, std::array<double, 1>& acc) {
     acc[0] += contact_loss_[i];
   })[0];

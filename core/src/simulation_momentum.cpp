@@ -147,11 +147,11 @@ void Simulation<D>::force_loop(const Real* wave_speed) {
     // powers with the mean velocity over the kick, (v^{n-1/2} + v^{n+1/2}) / 2
     const Vec<D> v_mean = vi + 0.5 * kick * a;
     const Real m = p_.mass[i];
-    power_stress_[i] = m * v_mean.dot(a_soil);
-    power_viscous_[i] = m * v_mean.dot(a_visc);
-    power_friction_[i] = m * v_mean.dot(a_fric);
-    power_damping_[i] = m * v_mean.dot(a_damp);
-    power_wall_[i] = m * v_mean.dot(a_from_walls);
+    book_[Power::stress][i] = m * v_mean.dot(a_soil);
+    book_[Power::viscous][i] = m * v_mean.dot(a_visc);
+    book_[Power::friction][i] = m * v_mean.dot(a_fric);
+    book_[Power::damping][i] = m * v_mean.dot(a_damp);
+    book_[Power::wall][i] = m * v_mean.dot(a_from_walls);
   });
 }
 

@@ -33,20 +33,33 @@ struct Particles {
   IndexColumn id;             ///< original index of the particle
   IndexColumn wall;           ///< -1 for soil, otherwise the index of the wall the dummy belongs to
 
+  /// f(name, member) for every field, by the names Python sees: the one list that resize,
+  /// permute, the bindings' views and the checkpoint's restore all go through.
+  template <class F>
+  static void for_each_field(F&& f) {
+    f("position", &Particles::position);
+    f("velocity", &Particles::velocity);
+    f("acceleration", &Particles::acceleration);
+    f("stress", &Particles::stress);
+    f("density", &Particles::density);
+    f("mass", &Particles::mass);
+    f("state", &Particles::state);
+    f("wave_speed", &Particles::wave_speed);
+    f("viscosity_switch", &Particles::viscosity_switch);
+    f("id", &Particles::id);
+    f("wall", &Particles::wall);
+  }
+
+  /// Every field sized for `total` rows, the first `soil` of them material: zero, but the
+  /// viscosity switch (1: off until the first velocity gradient), `id` (the row) and `wall` (-1).
   void resize(std::ptrdiff_t soil, std::ptrdiff_t total) {
     n_soil = soil;
     n_total = total;
-    position.setZero(total, D);
-    velocity.setZero(total, D);
-    acceleration.setZero(total, D);
-    mass.setZero(total);
-    density.setZero(total);
-    stress.setZero(total, 6);
-    state.setZero(total, kMaxState);
-    wave_speed.setZero(total);
+    for_each_field([&](const char*, auto member) {
+      auto& field = this->*member;
+      field.setZero(total, field.ColsAtCompileTime);
+    });
     viscosity_switch.setOnes(total);
-    id.resize(total);
-    wall.resize(total);
     for (std::ptrdiff_t i = 0; i < total; ++i) {
       id[i] = static_cast<std::int32_t>(i);
       wall[i] = -1;
@@ -58,19 +71,9 @@ struct Particles {
   Voigt6 sigma(std::ptrdiff_t i) const { return stress.row(i).transpose(); }
 
   /// Reorders rows [begin, begin + order.size()) so that new row begin + k holds old row
-  /// begin + order[k]. Applied to every field, so no field can be forgotten.
+  /// begin + order[k]. Applied to every field of for_each_field, so no field can be forgotten.
   void permute(std::ptrdiff_t begin, const std::vector<std::int32_t>& order) {
-    permute_rows(position, begin, order);
-    permute_rows(velocity, begin, order);
-    permute_rows(acceleration, begin, order);
-    permute_rows(mass, begin, order);
-    permute_rows(density, begin, order);
-    permute_rows(stress, begin, order);
-    permute_rows(state, begin, order);
-    permute_rows(wave_speed, begin, order);
-    permute_rows(viscosity_switch, begin, order);
-    permute_rows(id, begin, order);
-    permute_rows(wall, begin, order);
+    for_each_field([&](const char*, auto member) { permute_rows(this->*member, begin, order); });
   }
 
  private:

@@ -52,6 +52,36 @@ struct EnergyLedger {
   Real contact = 0;    ///< kinetic energy removed by the rigid wall-contact constraint
 };
 
+/// The powers the force loop books per material particle (W; per metre in 2D), by name.
+enum class Power : int { stress, viscous, friction, damping, wall };
+inline constexpr int kPowers = 5;
+
+/// The per-particle power columns of one step, indexed by Power, and how each enters the
+/// ledger: the work of the stress, viscous, friction and damping forces is booked as dissipated
+/// (the power's negative), the walls' as done on the material.
+struct EnergyBook {
+  std::array<Column, kPowers> columns;
+
+  Column& operator[](Power p) { return columns[static_cast<int>(p)]; }
+  const Column& operator[](Power p) const { return columns[static_cast<int>(p)]; }
+  void resize(std::ptrdiff_t n) {
+    for (auto& c : columns) c.setZero(n);
+  }
+
+  struct Entry {
+    Power power;
+    Real EnergyLedger::*term;
+    Real sign;
+  };
+  static constexpr std::array<Entry, kPowers> kEntries{{
+      {Power::stress, &EnergyLedger::stress, -1.0},
+      {Power::viscous, &EnergyLedger::viscous, -1.0},
+      {Power::friction, &EnergyLedger::friction, -1.0},
+      {Power::damping, &EnergyLedger::damping, -1.0},
+      {Power::wall, &EnergyLedger::wall, 1.0},
+  }};
+};
+
 /// Wall-clock seconds spent in each phase of step() since the last reset (benchmarks/).
 struct PhaseTimes {
   double neighbours = 0;         ///< wall activity, cell grid, re-sort, pair list
@@ -134,8 +164,9 @@ class Simulation {
   /// Balsara's factor of every material particle from L (simulation_momentum.cpp).
   void update_viscosity_switch(const RowBlock<D * D>& L);
   /// The step's powers for the ledger: the stress power, then those the force loop booked.
-  std::array<double, 6> step_power() const;
-  void book_energy(const std::array<double, 6>& power, Real kick);
+  /// the stress power (entry 0), then the book's powers in the order of EnergyBook::kEntries
+  std::array<double, 1 + kPowers> step_power() const;
+  void book_energy(const std::array<double, 1 + kPowers>& power, Real kick);
   void drift();
   /// The rigid contact backstop of material particle i after its drift by dt (simulation_walls.cpp).
   void wall_contact(std::ptrdiff_t i, Real dt);
@@ -161,7 +192,7 @@ class Simulation {
   RowBlock<D> wall_friction_shear_;
   std::vector<char> wall_sticks_;
   Column contact_loss_;                ///< per particle, this step (drift)
-  Column power_stress_, power_viscous_, power_friction_, power_damping_, power_wall_;
+  EnergyBook book_;                    ///< this step's per-particle powers (the force loop's)
   Real h_ = 0, w_dx_ = 0;
   Real time_ = 0, dt_ = 0, dt_previous_ = 0;
   long steps_ = 0;
