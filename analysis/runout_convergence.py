@@ -140,12 +140,61 @@ def tables(runs: dict) -> str:
     return "\n".join(lines)
 
 
+def resolution_table(study: dict, results: Path, runs: dict, name: str = "q99") -> str:
+    """docs/validation.md, *Choosing a resolution*: per rung the primary runout's error against
+    its reference (the ladder's limit where it is asymptotic or the finest rungs agree within the
+    ensemble spread, else the finest mean), its spread over the members, the height's largest
+    error against the finest rung's mean, and the median wall time of one run at a = 1.5 and 7."""
+    a_vals = sorted({a for a, _ in runs})
+    spacings = sorted({dx for _, dx in runs}, reverse=True)
+    rungs = {v["name"]: float(v["spacing"]) for v in study["variants"] if "spacing" in v}
+    walls: dict = {}
+    for a, variant, ds in records_at_rest(study, results):
+        walls.setdefault((a, rungs[variant]), []).append(float(ds.attrs["wall_time"]))
+    di = float(study["scene"].get("column", {}).get("base_length", 0.1))
+    heads = ["spacing (particles across di)", "runout error, " + " / ".join(f"a = {a:g}" for a in a_vals),
+             "spread, " + " / ".join(f"a = {a:g}" for a in a_vals), "height error (largest)",
+             "one run, " + " / ".join(f"a = {a:g}" for a in a_vals if a >= 1.5)]
+    lines = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
+    primary = {a: summary(runs, a, spacings, name) for a in a_vals}
+    height = {a: summary(runs, a, spacings, "height") for a in a_vals}
+    for k, dx in enumerate(spacings):
+        err, spread, h_err, wall = [], [], [], []
+        for a in a_vals:
+            s = primary[a]
+            finest = next((row for row in reversed(s["rows"]) if row["n"]), s["rows"][-1])
+            ref = s["limit"] if np.isfinite(s["limit"]) else finest["mean"]
+            r = s["rows"][k]
+            err.append(f"{100 * (r['mean'] / ref - 1):+.1f} %" if r["n"] else "-")
+            spread.append(f"{100 * r['std'] / r['mean']:.1f} %" if r["n"] > 1 else "-")
+            hr = height[a]["rows"][k]
+            hf = next((row for row in reversed(height[a]["rows"]) if row["n"]), hr)
+            if hr["n"] and hf["n"]:
+                h_err.append(abs(hr["mean"] / hf["mean"] - 1))
+            if a >= 1.5:
+                times = walls.get((a, dx), [])
+                wall.append(f"{np.median(times) / 60:.1f} min" if times else "-")
+        lines.append(f"| {dx * 1000:g} mm ({di / dx:.0f}) | " + " / ".join(err) + " | " + " / ".join(spread) + " | "
+                     + (f"{100 * max(h_err):.1f} %" if h_err else "-") + " | " + " / ".join(wall) + " |")
+    def reference(a):
+        s = primary[a]
+        if np.isfinite(s["limit"]):
+            return f"the limit {s['limit']:.3f} ({s['flag']})"
+        row = next((r for r in reversed(s["rows"]) if r["n"]), s["rows"][-1])
+        return f"the {row['spacing'] * 1000:g} mm mean {row['mean']:.3f} (no limit: {s['flag']})"
+
+    refs = ", ".join(f"a = {a:g}: {reference(a)}" for a in a_vals)
+    return "\n".join(lines) + f"\n\nReferences of `{name}`: {refs}.\n"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study", help="the study's YAML (a ladder with an ensemble)")
     ap.add_argument("--results", help="its results folder (default results/<name>)")
     ap.add_argument("--thickness", type=float, nargs="+", default=[0.01], help="h_c of the thickness fronts (m)")
     ap.add_argument("--markdown", help="also write the tables to this file")
+    ap.add_argument("--resolution", action="store_true",
+                    help="also print the table of docs/validation.md, Choosing a resolution (the primary runout)")
     args = ap.parse_args(argv)
     study = load_study(args.study)
     results = Path(args.results or f"results/{study['name']}")
@@ -153,6 +202,8 @@ def main(argv=None) -> int:
     if not runs:
         raise SystemExit(f"{results}: no record at rest")
     text = tables(runs)
+    if args.resolution:
+        text += "\n" + resolution_table(study, results, runs)
     print(text)
     if args.markdown:
         Path(args.markdown).write_text(text + "\n")

@@ -72,6 +72,11 @@ def render() -> str:
             out.append("")
         elif callable(obj):
             out.append(_signature(obj.__doc__, name, method=False))
+        elif type(obj).__name__ == "module":  # a submodule (the test hooks): its functions as a namespace
+            out += ["", f"class {name}:"]
+            for member in sorted(m for m in dir(obj) if not m.startswith("_") and callable(getattr(obj, m))):
+                out += ["    @staticmethod", "    " + _signature(getattr(obj, member).__doc__, member, method=False)]
+            out.append("")
     return "\n".join(line for line in out).rstrip() + "\n"
 
 

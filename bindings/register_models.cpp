@@ -81,35 +81,38 @@ void register_models(py::module_& m) {
       .def("wave_speed", [](const ConstitutiveModel& mdl, const Voigt6& stress,
                             const std::vector<double>& state, double rho) {
         return mdl.wave_speed(stress, to_state(state), rho);
-      })
-      .def("simsand_update_path", [](const ConstitutiveModel& mdl, const Voigt6& stress, const Voigt6& de,
-                                     const std::vector<double>& state) {
-        // update() of a SIMSAND point, with the integration path it took (engine convention)
-        Voigt6 s = stress;
-        State st = to_state(state);
-        const auto path = as_simsand(mdl).update_point_traced(s, de, st);
-        const char* name = path == Simsand::UpdatePath::direct ? "direct"
-                           : path == Simsand::UpdatePath::sub_stepped ? "sub_stepped" : "last_resort";
-        return py::make_tuple(s, from_state(st), name);
-      })
-      // SIMSAND internals, soil-mechanics convention (compression positive)
-      .def("simsand_evaluate", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
-        const SimsandPoint r = as_simsand(mdl).evaluate(sig, e, ed);
-        py::dict d;
-        d["p"] = r.p; d["q"] = r.q; d["s3"] = r.s3; d["eta"] = r.eta;
-        d["bulk"] = r.bulk; d["shear"] = r.shear; d["e_c"] = r.e_c;
-        d["m_peak"] = r.m_peak; d["m_pt"] = r.m_pt; d["hardening"] = r.hardening; d["f"] = r.f;
-        return d;
-      })
-      .def("simsand_yield_gradient", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
-        return as_simsand(mdl).yield_gradient(sig, e, ed);
-      })
-      .def("simsand_flow_direction", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e) {
-        return as_simsand(mdl).flow_direction(sig, e);
-      })
-      .def("simsand_hardening_modulus", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
-        return as_simsand(mdl).hardening_modulus(sig, e, ed);
       });
+
+  // Test hooks (tests/test_simsand.py): SIMSAND's internals at one point; not part of the API
+  py::module_ testing = m.def_submodule("testing", "test hooks: SIMSAND's internals at one point (not part of the API)");
+  testing.def("simsand_update_path", [](const ConstitutiveModel& mdl, const Voigt6& stress, const Voigt6& de,
+                                        const std::vector<double>& state) {
+    // update() of a SIMSAND point, with the integration path it took (engine convention)
+    Voigt6 s = stress;
+    State st = to_state(state);
+    const auto path = as_simsand(mdl).update_point_traced(s, de, st);
+    const char* name = path == Simsand::UpdatePath::direct ? "direct"
+                       : path == Simsand::UpdatePath::sub_stepped ? "sub_stepped" : "last_resort";
+    return py::make_tuple(s, from_state(st), name);
+  });
+  // SIMSAND internals, soil-mechanics convention (compression positive)
+  testing.def("simsand_evaluate", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
+    const SimsandPoint r = as_simsand(mdl).evaluate(sig, e, ed);
+    py::dict d;
+    d["p"] = r.p; d["q"] = r.q; d["s3"] = r.s3; d["eta"] = r.eta;
+    d["bulk"] = r.bulk; d["shear"] = r.shear; d["e_c"] = r.e_c;
+    d["m_peak"] = r.m_peak; d["m_pt"] = r.m_pt; d["hardening"] = r.hardening; d["f"] = r.f;
+    return d;
+  });
+  testing.def("simsand_yield_gradient", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
+    return as_simsand(mdl).yield_gradient(sig, e, ed);
+  });
+  testing.def("simsand_flow_direction", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e) {
+    return as_simsand(mdl).flow_direction(sig, e);
+  });
+  testing.def("simsand_hardening_modulus", [](const ConstitutiveModel& mdl, const Voigt6& sig, double e, double ed) {
+    return as_simsand(mdl).hardening_modulus(sig, e, ed);
+  });
 
   m.def("element_path", [](const Ptr& model, const std::string& kind, double p0, double total,
                            double increment, long record_every) {

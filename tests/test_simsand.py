@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from sphsand import element
+from sphsand._core import testing
 
 pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
 
@@ -89,8 +90,8 @@ def test_extension_to_compression_strength_ratio_is_the_lode_function(toyoura, e
     """At fixed p', e and eps_d the TXE yield q is c q_TXC with c = (3 - sin phi_p)/(3 + sin phi_p):
     extension follows Mohr-Coulomb, M_TXE = 6 sin phi_p / (3 + sin phi_p)."""
     p, eps_d = 20e3, 0.02
-    txc = toyoura.simsand_evaluate(lode_state("txc", p, 1.0), e, eps_d)
-    txe = toyoura.simsand_evaluate(lode_state("txe", p, 1.0), e, eps_d)
+    txc = testing.simsand_evaluate(toyoura, lode_state("txc", p, 1.0), e, eps_d)
+    txe = testing.simsand_evaluate(toyoura, lode_state("txe", p, 1.0), e, eps_d)
     assert txc["s3"] == pytest.approx(1.0) and txe["s3"] == pytest.approx(-1.0)
     tan_phi_p = (txc["e_c"] / e) ** 2.4 * np.tan(PHI_C)
     s = np.sin(np.arctan(tan_phi_p))
@@ -111,21 +112,21 @@ def test_analytic_derivatives_match_finite_differences(toyoura, rng):
     for _ in range(200):
         sig = random_stress(rng)
         e, eps_d = rng.uniform(0.65, 1.1), rng.uniform(1e-4, 0.2)
-        n = np.asarray(toyoura.simsand_yield_gradient(sig, e, eps_d))
+        n = np.asarray(testing.simsand_yield_gradient(toyoura, sig, e, eps_d))
         h = 1e-6 * sig[:3].mean()
         fd = np.zeros(6)
         for k in range(6):
             d = np.zeros(6)
             d[k] = h
-            fp = toyoura.simsand_evaluate(sig + d, e, eps_d)["f"]
-            fm = toyoura.simsand_evaluate(sig - d, e, eps_d)["f"]
+            fp = testing.simsand_evaluate(toyoura, sig + d, e, eps_d)["f"]
+            fm = testing.simsand_evaluate(toyoura, sig - d, e, eps_d)["f"]
             fd[k] = (fp - fm) / (2 * h) / (1.0 if k < 3 else 2.0)  # a Voigt shear entry is sigma_ij and sigma_ji
         assert np.allclose(n, fd, rtol=1e-5, atol=1e-7), (sig, n, fd)
         # hardening modulus dH/d eps_d
         de = 1e-7 * eps_d
-        hp = toyoura.simsand_evaluate(sig, e, eps_d + de)["hardening"]
-        hm = toyoura.simsand_evaluate(sig, e, eps_d - de)["hardening"]
-        assert toyoura.simsand_hardening_modulus(sig, e, eps_d) == pytest.approx((hp - hm) / (2 * de), rel=1e-6)
+        hp = testing.simsand_evaluate(toyoura, sig, e, eps_d + de)["hardening"]
+        hm = testing.simsand_evaluate(toyoura, sig, e, eps_d - de)["hardening"]
+        assert testing.simsand_hardening_modulus(toyoura, sig, e, eps_d) == pytest.approx((hp - hm) / (2 * de), rel=1e-6)
 
 
 @pytest.mark.parametrize("e0", [0.75, 1.05])
@@ -151,7 +152,7 @@ def test_random_increments_from_random_admissible_states(toyoura, rng):
         e = rng.uniform(0.6, 1.15)
         eps_d = rng.uniform(0.0, 0.3)
         sig = random_stress(rng, p_lo=10.0, p_hi=400e3)
-        pt = toyoura.simsand_evaluate(sig, e, eps_d)
+        pt = testing.simsand_evaluate(toyoura, sig, e, eps_d)
         if pt["f"] > 0:  # make it admissible: scale the deviator onto the surface
             p = sig[:3].mean()
             dev = sig - p * np.array([1, 1, 1, 0, 0, 0])
@@ -162,7 +163,7 @@ def test_random_increments_from_random_admissible_states(toyoura, rng):
         if not (np.all(np.isfinite(stress)) and np.all(np.isfinite(state))):
             bad += 1
             continue
-        out = toyoura.simsand_evaluate(-stress, state[0], state[1])
+        out = testing.simsand_evaluate(toyoura, -stress, state[0], state[1])
         assert out["f"] <= 1e-8 * max(out["p"], 100.0), (sig, de, out)
         assert out["p"] >= -1e-9
         assert 0.3 <= state[0] <= 1.6
@@ -189,10 +190,10 @@ def test_return_solves_the_backward_euler_equations(toyoura, rng):
     for _ in range(6000):
         e, eps_d = rng.uniform(0.65, 1.1), rng.uniform(1e-4, 0.1)
         sig = random_stress(rng, p_lo=1e3, p_hi=300e3)
-        start = toyoura.simsand_evaluate(sig, e, eps_d)
+        start = testing.simsand_evaluate(toyoura, sig, e, eps_d)
         if start["f"] > 0:
             sig = start["p"] * unit + dev(sig) * (0.999 * start["hardening"] * start["p"] / start["q"])
-            start = toyoura.simsand_evaluate(sig, e, eps_d)
+            start = testing.simsand_evaluate(toyoura, sig, e, eps_d)
         de = rng.uniform(-1e-4, 1e-4, size=6)  # one sub-step (max_substep_strain = 1e-4)
         stress, state = toyoura.update(-sig, de, [e, eps_d, 0.0, 0.0])
         out = -np.asarray(stress)
@@ -209,7 +210,7 @@ def test_return_solves_the_backward_euler_equations(toyoura, rng):
         scale = max(p_out, 100.0)
         assert np.allclose(dev(out), s_trial * (q_out / q_trial), rtol=0, atol=1e-8 * scale)
         assert q_out == pytest.approx(q_trial - 3 * G * dlambda, abs=1e-8 * scale)
-        end = toyoura.simsand_evaluate(out, state[0], state[1])
+        end = testing.simsand_evaluate(toyoura, out, state[0], state[1])
         expected_p = p_trial - dlambda * K * dilatancy * (end["m_pt"] - q_out / scale)
         assert p_out == pytest.approx(expected_p, abs=1e-8 * scale)
         assert abs(end["f"]) <= 1e-8 * scale
@@ -229,7 +230,7 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
         e, eps_d = rng.uniform(0.6, 1.15), rng.choice([0.0, rng.uniform(0.0, 0.3)])
         p_hi = rng.choice([300.0, 6e3, 300e3])
         sig = random_stress(rng, p_lo=min(rng.choice([1.0, 200.0, 5e3]), 0.5 * p_hi), p_hi=p_hi)
-        pt = toyoura.simsand_evaluate(sig, e, eps_d)
+        pt = testing.simsand_evaluate(toyoura, sig, e, eps_d)
         if pt["f"] > 0:
             p = sig[:3].mean()
             dev = sig - p * np.array([1, 1, 1, 0, 0, 0])
@@ -264,8 +265,8 @@ def test_every_integration_path_is_reached_and_ends_on_the_yield_surface():
     de = np.array([-2e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0])  # engine convention: axial compression
     paths = {}
     for name, mdl in (("normal", normal), ("strict", strict)):
-        stress, state, path = mdl.simsand_update_path(-sig, de, [0.9, 0.0, 0.0, 0.0])
-        out = mdl.simsand_evaluate(-np.asarray(stress), state[0], state[1])
+        stress, state, path = testing.simsand_update_path(mdl, -sig, de, [0.9, 0.0, 0.0, 0.0])
+        out = testing.simsand_evaluate(mdl, -np.asarray(stress), state[0], state[1])
         assert abs(out["f"]) <= 1e-12 * out["p"], (name, out)
         assert np.all(np.isfinite(stress)) and state[1] > 0
         stress_plain, state_plain = mdl.update(-sig, de, [0.9, 0.0, 0.0, 0.0])  # the same as update()
@@ -279,8 +280,8 @@ def test_every_integration_path_is_reached_and_ends_on_the_yield_surface():
     de = np.array([0.00089803409980611, 0.00020904641326948445, -0.00016452891687297072,
                    0.0006364064915544518, 0.00018709600512556651, -0.0009326063876005557])
     e, eps_d = 0.9416615390019338, 0.2548480415816153
-    assert normal.simsand_evaluate(sig, e, eps_d)["f"] <= 0
-    stress, state, path = normal.simsand_update_path(-sig, de, [e, eps_d, 0.0, 0.0])
+    assert testing.simsand_evaluate(normal, sig, e, eps_d)["f"] <= 0
+    stress, state, path = testing.simsand_update_path(normal, -sig, de, [e, eps_d, 0.0, 0.0])
     assert path == "sub_stepped"
-    out = normal.simsand_evaluate(-np.asarray(stress), state[0], state[1])
+    out = testing.simsand_evaluate(normal, -np.asarray(stress), state[0], state[1])
     assert out["f"] <= 1e-8 * max(out["p"], 100.0)
