@@ -15,7 +15,7 @@ FIELDS = ("position", "velocity", "stress", "density", "void_ratio", "deviatoric
 
 def collapse(skin, threads, sort_interval, steps=400):
     _core.set_num_threads(threads)
-    scene = {"scene": "column", "spacing": 0.0028, "column": {"aspect_ratio": 2.0},
+    scene = {"scene": "column", "spacing": 0.003125, "column": {"aspect_ratio": 2.0},
              "material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}},
              "numerics": {"neighbour_skin": skin, "sort_interval": sort_interval}}
     sim = Simulation(scene)
