@@ -48,6 +48,9 @@ def import_graph() -> dict:
                 for alias in node.names:
                     sub = f"{source}.{alias.name}"
                     targets.add(sub if sub in known else source)
+                    if sub in known and source != "sphsand" and not node.module:
+                        # `from . import x` in a subpackage runs the subpackage's __init__ first
+                        targets.add(source)
             elif isinstance(node, ast.Import):
                 targets.update(alias.name for alias in node.names)
         graph[name] = {t for t in targets if t in known and t != name}

@@ -32,12 +32,15 @@ def _not_drawn(ds) -> list[str]:
     return sorted({f"a = {p['a']:g}, e0 = {p['e0']:g}: {p['stop_reason']}" for p in failed_points(ds)})
 
 
-def _say_not_drawn(fig, lines: list[str]) -> None:
-    """Writes under the figure which points it leaves out, and why."""
-    if lines:
-        text = "not drawn: " + "; ".join(lines[:8]) + (f"; and {len(lines) - 8} more" if len(lines) > 8 else "")
+def _save(fig, out, not_drawn: list[str]) -> None:
+    """Lays the figure out, writes under it which points it leaves out and why, saves and closes it."""
+    fig.tight_layout()
+    if not_drawn:
+        text = "not drawn: " + "; ".join(not_drawn[:8]) + (f"; and {len(not_drawn) - 8} more" if len(not_drawn) > 8 else "")
         fig.text(0.01, 0.005, text, fontsize=7, color="firebrick", ha="left", va="bottom", wrap=True)
         fig.subplots_adjust(bottom=0.16)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
 
 
 def _failed_runs(runs) -> list[str]:
@@ -78,10 +81,7 @@ def fig11(paths, out):
     for ax in axes:
         ax.legend(frameon=False)
         ax.grid(alpha=0.3)
-    fig.tight_layout()
-    _say_not_drawn(fig, _not_drawn(full))
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    _save(fig, out, _not_drawn(full))
 
 
 #: at most this many aspect ratios in the time series figure (evenly picked from the grid's)
@@ -107,10 +107,7 @@ def fig13_14(paths, out):
         for ax in axes[:, k]:
             ax.grid(alpha=0.3)
             ax.legend(frameon=False, fontsize=8)
-    fig.tight_layout()
-    _say_not_drawn(fig, _not_drawn(full))
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    _save(fig, out, _not_drawn(full))
 
 
 def fig12(paths, out):
@@ -128,10 +125,7 @@ def fig12(paths, out):
         ax.set(title=f"a = {a:g}", ylabel="z/di")
         ax.legend(frameon=False, fontsize=8)
     axes[-1, 0].set_xlabel("x/di")
-    fig.tight_layout()
-    _say_not_drawn(fig, _failed_runs(runs))
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    _save(fig, out, _failed_runs(runs))
 
 
 def fig10(paths, out):
@@ -150,10 +144,7 @@ def fig10(paths, out):
         ax.set(title=f"a = {a:g}, e0 = {e_show:g}", ylabel="z (m)")
         fig.colorbar(sc, ax=ax, label="eps_d^p (%)", shrink=0.8)
     axes[-1, 0].set_xlabel("x (m)")
-    fig.tight_layout()
-    _say_not_drawn(fig, _failed_runs(runs))
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    _save(fig, out, _failed_runs(runs))
 
 
 def fig5(paths, out):
@@ -178,7 +169,4 @@ def fig5(paths, out):
     ax.set_aspect("equal")
     ax.set(xlabel="x (m)", ylabel="z (m)", title="channel: final free surfaces and failure lines")
     ax.legend(frameon=False, fontsize=7, ncol=2)
-    fig.tight_layout()
-    _say_not_drawn(fig, _failed_runs(runs))
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    _save(fig, out, _failed_runs(runs))

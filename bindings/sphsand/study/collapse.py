@@ -17,7 +17,7 @@ from .._version import __version__
 from ..paper import accuracy
 from ..paper.lube import lube_height, lube_runout
 from ..resolve import resolve
-from . import ensemble
+from .ensemble import reduce_members, standard_error, with_member_dimension
 from .execute import record_point
 from .spec import GRID_DIMS, ensemble_size, grid_points, ladder, member_variant, members, variant_names
 
@@ -168,8 +168,8 @@ def combine(paths, out: str | Path, study: dict) -> xr.Dataset:
         out_ds = out_ds.isel(variant=0, drop=True)
     else:
         if ensemble_size(study) > 1:
-            out_ds = ensemble.with_member_dimension(out_ds, [r for r, k, n in members(study) if not k],
-                                                    ensemble_size(study), member_variant)
+            out_ds = with_member_dimension(out_ds, [r for r, k, n in members(study) if not k],
+                                           ensemble_size(study), member_variant)
         if ladder(study):
             out_ds = _with_spacing_dimension(out_ds, study)
     out_ds.attrs.update({"Conventions": "CF-1.8", "title": f"sphsand study {study['name']}",
@@ -205,7 +205,7 @@ def _with_spacing_dimension(ds: xr.Dataset, study: dict) -> xr.Dataset:
     for q, name in enumerate(quantities):
         values = ds[f"{name}_final_mean" if in_ensemble else f"{name}_final"].values
         spread = ds[f"{name}_final_std"].values[-1] if in_ensemble else np.zeros(shape[1:])
-        errors = ensemble.standard_error(ds, f"{name}_final").values if in_ensemble else np.full(values.shape, np.nan)
+        errors = standard_error(ds, f"{name}_final").values if in_ensemble else np.full(values.shape, np.nan)
         for i in range(shape[1]):
             for j in range(shape[2]):
                 est = richardson.extrapolate(spacings, values[:, i, j], errors[:, i, j])
@@ -239,7 +239,7 @@ def finest(ds: xr.Dataset) -> xr.Dataset:
     """A ladder study's finest rung (the dataset itself without a spacing dimension), and of an
     ensemble the members' means (sphsand.study.ensemble.reduce_members)."""
     ds = ds.sel(spacing=float(ds.spacing.min())) if "spacing" in ds.dims else ds
-    return ensemble.reduce_members(ds)
+    return reduce_members(ds)
 
 
 def failed_points(ds: xr.Dataset) -> list[dict]:
