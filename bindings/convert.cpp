@@ -1,6 +1,8 @@
 // Dict -> typed structs (see convert.hpp).
 #include "convert.hpp"
 
+#include "sphsand/wall_conditions.hpp"
+
 namespace sphsand::bind {
 
 ModelParams model_params(const py::dict& d) {
@@ -52,13 +54,6 @@ Numerics numerics(const py::dict& d) {
 }
 
 namespace {
-WallCondition condition(const std::string& s) {
-  if (s == "no_slip") return WallCondition::no_slip;
-  if (s == "free_slip") return WallCondition::free_slip;
-  if (s == "coulomb") return WallCondition::coulomb;
-  throw py::value_error("wall condition = '" + s + "': allowed: no_slip, free_slip, coulomb");
-}
-
 template <int K>
 RowBlock<K> rows(const py::object& o) {
   if (o.is_none()) return RowBlock<K>();
@@ -91,7 +86,7 @@ SceneSpec<D> scene_spec(const py::dict& d) {
     wall.normal = vec<D>(w, "normal").normalized();
     wall.lower = vec<D - 1>(w, "lower");
     wall.upper = vec<D - 1>(w, "upper");
-    wall.condition = condition(need(w, "condition").cast<std::string>());
+    wall.condition = wall_condition_named(need(w, "condition").cast<std::string>());
     wall.friction = num(w, "friction");
     wall.velocity = vec<D>(w, "velocity");
     wall.motion_start = num(w, "motion_start");

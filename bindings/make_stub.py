@@ -57,6 +57,8 @@ def render() -> str:
             continue
         if isinstance(obj, str):
             out.append(f"{name}: str")
+        elif isinstance(obj, tuple) and all(isinstance(v, str) for v in obj):
+            out.append(f"{name}: tuple[str, ...]")
         elif isinstance(obj, type) and issubclass(obj, Exception):
             out += ["", f"class {name}(RuntimeError): ...", ""]
         elif isinstance(obj, type):

@@ -4,6 +4,7 @@
 #include "sphsand/kernels.hpp"
 #include "sphsand/neighbours.hpp"
 #include "sphsand/parallel.hpp"
+#include "sphsand/wall_conditions.hpp"
 #include "sphsand/walls.hpp"
 
 namespace sphsand::bind {
@@ -89,6 +90,11 @@ void register_tools(py::module_& m) {
         throw py::value_error("normal must have 2 or 3 components");
       },
       "the engine's tangent vectors (columns) of a wall normal");
+  // the names of the engine's wall conditions (wall_conditions.hpp), for the schema's test
+  py::tuple conditions(std::tuple_size_v<WallConditionTypes>);
+  std::size_t k = 0;
+  std::apply([&](auto... policies) { ((conditions[k++] = py::str(policies.kName)), ...); }, WallConditionTypes{});
+  m.attr("wall_conditions") = conditions;
   m.def("set_num_threads", &set_threads);
   m.def("max_threads", &max_threads);
 }

@@ -165,3 +165,15 @@ def test_every_shipped_scene_resolves():
     for path in sorted((Path(__file__).resolve().parents[1] / "studies" / "scenes").glob("*.yaml")):
         scene = resolve(path)
         assert scene.derived["n_particles"] > 0, path
+
+
+def test_the_schemas_wall_conditions_are_the_engines():
+    """Every condition a scene may name is a policy type of the engine (wall_conditions.hpp), and a
+    custom wall may name every one of them: a condition added on one side only fails here."""
+    from sphsand import _core
+    from sphsand.config import scene_schema
+
+    defs = scene_schema()["$defs"]
+    assert sorted(defs["wall"]["properties"]["condition"]["enum"]) == sorted(_core.wall_conditions)
+    for boundary in ("base", "side_walls"):  # the templates' boundaries: the engine's conditions
+        assert sorted(defs[boundary]["properties"]["condition"]["enum"]) == sorted(_core.wall_conditions)

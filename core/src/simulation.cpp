@@ -56,7 +56,7 @@ Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
         throw std::invalid_argument("material particle outside the domain");
   active_.assign(n_total, 1);
   wall_friction_shear_.setZero(n_total - n_soil, D);
-  wall_sticks_.assign(n_total - n_soil, 0);
+  dummy_friction_.assign(n_total - n_soil, DummyFriction::none);
   wall_velocity_.assign(s.walls.size(), Vec<D>::Zero());
   book_.resize(n_soil);
   contact_loss_.setZero(n_soil);
@@ -66,6 +66,7 @@ Simulation<D>::Simulation(SceneSpec<D> spec) : spec_(std::move(spec)) {
   // the wall block is sorted by cell once (it moves rigidly); the material every sort_interval
   grid_.build(p_.position, active_, 2.0 * h_);
   if (n_total > n_soil) p_.permute(n_soil, grid_.sorted_order(n_soil, n_total));
+  index_wall_dummies();
   model_->wave_speed_all(n_soil, p_.stress.data(), p_.state.data(), p_.density.data(),
                          p_.wave_speed.data());
   dt_ = stable_dt();

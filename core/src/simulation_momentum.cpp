@@ -127,12 +127,12 @@ void Simulation<D>::force_loop(const Real* wave_speed) {
         // a Coulomb wall's friction: the shear its dummies carry beyond the mirror image, the
         // work of a sliding dummy's booked as friction, a sticking one's as the wall's (the
         // reaction of a fixed boundary, as on a no_slip wall: it does reversible work)
-        const WallSpec<D>& wall = spec_.walls[p_.wall[j]];
-        if (wall.condition == WallCondition::coulomb) {  // the default no-slip base skips this
-          const std::int32_t dummy = j - p_.n_soil;
-          const Vec<D> a_pair_friction = p_.mass[j] * wall.normal.dot(grad) *
+        const std::int32_t dummy = j - p_.n_soil;
+        const DummyFriction friction = dummy_friction_[dummy];
+        if (friction != DummyFriction::none) {  // a wall without a friction law skips this
+          const Vec<D> a_pair_friction = p_.mass[j] * spec_.walls[p_.wall[j]].normal.dot(grad) *
               Eigen::Map<const Vec<D>>(wall_friction_shear_.data() + D * dummy);
-          if (wall_sticks_[dummy]) a_wall[p_.wall[j]] += a_pair_friction;
+          if (friction == DummyFriction::sticks) a_wall[p_.wall[j]] += a_pair_friction;
           else a_fric += a_pair_friction;
         }
         a_wall[p_.wall[j]] += a_pair + a_pair_visc;

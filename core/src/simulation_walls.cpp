@@ -9,6 +9,7 @@
 
 #include "sphsand/parallel.hpp"
 #include "sphsand/tensor.hpp"
+#include "sphsand/wall_conditions.hpp"
 
 namespace sphsand {
 
@@ -21,119 +22,111 @@ void Simulation<D>::update_walls_activity() {
 }
 
 template <int D>
+void Simulation<D>::index_wall_dummies() {
+  dummies_of_wall_.assign(spec_.walls.size(), {});
+  for (std::ptrdiff_t d = p_.n_soil; d < p_.n_total; ++d)
+    dummies_of_wall_[p_.wall[d]].push_back(static_cast<std::int32_t>(d));
+}
+
+template <int D>
 void Simulation<D>::fill_walls(bool velocity_only) {
+  for (std::size_t w = 0; w < spec_.walls.size(); ++w)
+    with_wall_condition(spec_.walls[w].condition, [&](auto condition) {
+      fill_wall<decltype(condition)>(w, velocity_only);
+    });
+}
+
+template <int D>
+template <bool FrictionWeights>
+typename Simulation<D>::DummyAverage Simulation<D>::interpolate_at_dummy(std::ptrdiff_t d,
+                                                                        bool velocity_only) const {
+  // Shepard sums of the material around dummy d (walls.hpp): velocity, wave speed, density and
+  // the stress with its hydrostatic correction (the wall does not accelerate: a_wall = 0)
   const Vec<D> g = spec_.gravity;
-  const Real rho0 = spec_.density;
-  for_each_particle(p_.n_soil, p_.n_total, [&](std::ptrdiff_t w) {
-    if (!active_[w]) return;
-    const WallSpec<D>& wall = spec_.walls[p_.wall[w]];
-    const Vec<D> vw = wall_velocity_[p_.wall[w]];
-    Real sum_w = 0, c = 0, density_sum = 0, sum_normal_gradient = 0;
-    Vec<D> v = Vec<D>::Zero(), v_gradient_weighted = Vec<D>::Zero();
-    const bool coulomb = wall.condition == WallCondition::coulomb;
-    Voigt6 sigma = Voigt6::Zero();
-    const Vec<D> xw = p_.x(w);
-    for (std::int32_t k = pairs_.begin(w); k < pairs_.end(w); ++k) {
-      const std::int32_t f = pairs_.j[k];
-      const Real wk = pairs_.w[k];
-      sum_w += wk;
-      v += wk * p_.v(f);
-      if (!velocity_only) {
-        c += wk * p_.wave_speed[f];
-        density_sum += wk * p_.density[f];
-        // the wall does not accelerate here (prescribed constant velocity): a_wall = 0
-        const Vec<D> dx = xw - p_.x(f);
-        const Real hydro = p_.density[f] * g.dot(dx);
-        sigma += wk * (p_.sigma(f) - hydro * identity_voigt());
-        if (coulomb) {
-          // the weights m_f |n . grad W| with which the friction is spread over the material
-          const Real weight = p_.mass[f] * std::abs(wall.normal.dot(pairs_.grad(k, dx)));
-          sum_normal_gradient += weight;
-          v_gradient_weighted += weight * p_.v(f);
-        }
+  const Vec<D>& normal = spec_.walls[p_.wall[d]].normal;
+  DummyAverage out;
+  const Vec<D> xw = p_.x(d);
+  for (std::int32_t k = pairs_.begin(d); k < pairs_.end(d); ++k) {
+    const std::int32_t f = pairs_.j[k];
+    const Real wk = pairs_.w[k];
+    out.weight += wk;
+    out.velocity += wk * p_.v(f);
+    if (!velocity_only) {
+      out.wave_speed += wk * p_.wave_speed[f];
+      out.density += wk * p_.density[f];
+      const Vec<D> dx = xw - p_.x(f);
+      const Real hydro = p_.density[f] * g.dot(dx);
+      out.stress += wk * (p_.sigma(f) - hydro * identity_voigt());
+      if constexpr (FrictionWeights) {
+        // the weights m_f |n . grad W| with which the friction is spread over the material
+        const Real weight = p_.mass[f] * std::abs(normal.dot(pairs_.grad(k, dx)));
+        out.friction_weight += weight;
+        out.friction_weighted_velocity += weight * p_.v(f);
       }
     }
-    if (sum_w <= 0) {
-      p_.velocity.row(w) = vw.transpose();
+  }
+  return out;
+}
+
+template <int D>
+template <class Condition>
+void Simulation<D>::fill_wall(std::size_t w, bool velocity_only) {
+  const WallSpec<D>& wall = spec_.walls[w];
+  const Vec<D> vw = wall_velocity_[w];
+  const Real rho0 = spec_.density;
+  const std::vector<std::int32_t>& rows = dummies_of_wall_[w];
+  for_each_particle(0, static_cast<std::ptrdiff_t>(rows.size()), [&](std::ptrdiff_t k) {
+    const std::ptrdiff_t d = rows[k];
+    if (!active_[d]) return;
+    const std::ptrdiff_t dummy = d - p_.n_soil;
+    const DummyAverage sums = interpolate_at_dummy<Condition::kFriction>(d, velocity_only);
+    if (sums.weight <= 0) {  // no material in reach
+      p_.velocity.row(d) = vw.transpose();
       if (!velocity_only) {
-        Eigen::Map<Vec<D>>(wall_friction_shear_.data() + D * (w - p_.n_soil)).setZero();
-        p_.stress.row(w).setZero();
-        p_.density[w] = rho0;
-        p_.wave_speed[w] = 0;
+        Eigen::Map<Vec<D>>(wall_friction_shear_.data() + D * dummy).setZero();
+        p_.stress.row(d).setZero();
+        p_.density[d] = rho0;
+        p_.wave_speed[d] = 0;
       }
       return;
     }
-    v /= sum_w;
-    const std::ptrdiff_t dummy = w - p_.n_soil;
-    if (coulomb && !velocity_only) {
-      // Coulomb's law on the wall's traction, decided at the dummy from the material's stress
-      // extrapolated to it (normal n into the material, tension positive): the material's shear
-      // on the plane s = (sigma n)_t and the strength tau_max = mu max(0, -n.sigma.n) at the
-      // plane. Stick: the no-slip dummy (mirrored velocity, the material's own shear); slide:
-      // the free-slip velocity and a shear that sets the plane's traction to tau_max.
-      const Mat3 s3 = to_matrix(sigma / sum_w);
-      Vec3 n3 = Vec3::Zero();
-      n3.template head<D>() = wall.normal;
-      const Vec<D> traction = (s3 * n3).template head<D>();
-      const Real sigma_nn = traction.dot(wall.normal);
-      const Vec<D> shear = traction - sigma_nn * wall.normal;
-      // the strength at the wall plane, not at the dummy's depth d behind it: the hydrostatic
-      // extrapolation carried sigma_nn to the dummy, the plane's is rho g.n d less compressive
-      const Real depth = (wall.point_at(time_) - xw).dot(wall.normal);
-      const Real sigma_nn_plane = sigma_nn - density_sum / sum_w * g.dot(wall.normal) * depth;
-      const Real tau_max = wall.friction * std::max(Real(0), -sigma_nn_plane);
-      // the slip: the material's velocity averaged with the weights that spread the friction
-      // over it (m_f |n . grad W|), so that on a fixed wall the friction's power, summed over
-      // the material, is -|tau| |slip| sum m_f |n . grad W| per dummy: it never does work
-      Vec<D> slip = (sum_normal_gradient > 0 ? v_gradient_weighted / sum_normal_gradient : v) - vw;
-      slip -= slip.dot(wall.normal) * wall.normal;
-      // the return mapping of explicit contact (Belytschko, Liu & Moran 2000, Sec. 10.4): the
-      // trial traction holds the material's shear and stops the slip of the adjacent row in this
-      // step, s + k slip with k = rho_0 dx / dt; it sticks if that is within the strength, and
-      // slides with the strength along the trial otherwise
-      const Real stopping_stiffness = dt_ > 0 ? rho0 * spec_.spacing / dt_ : 0.0;
-      const Vec<D> trial = shear + stopping_stiffness * slip;
-      const Real trial_size = trial.norm();
-      Vec<D> shear_wall;  // (sigma n)_t the plane transmits
-      if (trial_size <= tau_max) {
-        wall_sticks_[dummy] = 1;
-        shear_wall = shear;
-      } else {
-        wall_sticks_[dummy] = 0;
-        shear_wall = tau_max / trial_size * trial;
+    const Vec<D> v = sums.velocity / sums.weight;
+    if constexpr (Condition::kFriction) {
+      if (!velocity_only) {
+        PlaneFrictionInput<D> in;
+        in.stress = sums.stress / sums.weight;
+        in.density = sums.density / sums.weight;
+        in.depth = (wall.point_at(time_) - p_.x(d)).dot(wall.normal);
+        in.friction = wall.friction;
+        in.stopping_stiffness = dt_ > 0 ? rho0 * spec_.spacing / dt_ : 0.0;
+        in.normal = wall.normal;
+        in.gravity = spec_.gravity;
+        // the slip: the material's velocity averaged with the weights that spread the friction
+        // over it, so that on a fixed wall the friction's power never does work
+        in.slip = (sums.friction_weight > 0 ? sums.friction_weighted_velocity / sums.friction_weight : v) - vw;
+        in.slip -= in.slip.dot(wall.normal) * wall.normal;
+        Vec<D> shear_wall;
+        dummy_friction_[dummy] = Condition::plane_friction(in, shear_wall);
+        // the dummy's shear beyond the mirror image, 2 shear_wall, as a tangential force only
+        // (the force loop takes 2 shear_wall (n . grad W); docs/method.md, Walls)
+        Eigen::Map<Vec<D>>(wall_friction_shear_.data() + D * dummy) = 2.0 * shear_wall / (rho0 * rho0);
       }
-      // the dummy's shear beyond the mirror image, 2 shear_wall: the pair sum of material and
-      // dummy then carries shear_wall across the plane. It acts as a tangential force only
-      // (the force loop takes 2 shear_wall (n . grad W)): the full tensor's n (2 shear_wall .
-      // grad W) would put the x-derivative of a friction that varies along the wall into the
-      // normal force, behind the plane, and fed back through sigma_nn it grew a surface flutter
-      Eigen::Map<Vec<D>>(wall_friction_shear_.data() + D * dummy) = 2.0 * shear_wall / (rho0 * rho0);
     }
-    Vec<D> vd;
-    if (wall.condition == WallCondition::no_slip || (coulomb && wall_sticks_[dummy])) {
-      vd = 2.0 * vw - v;
-    } else {
-      const Vec<D>& n = wall.normal;
-      vd = v - 2.0 * (v - vw).dot(n) * n;
-    }
-    p_.velocity.row(w) = vd.transpose();
+    p_.velocity.row(d) = Condition::dummy_velocity(v, vw, wall.normal, dummy_friction_[dummy]).transpose();
     if (!velocity_only) {
-      if (wall.condition != WallCondition::no_slip) {
-        // mirror image across the wall plane: sigma_w = R sigma R, R = I - 2 n n^T, so the
-        // normal-tangential shear changes sign and the wall carries no shear traction
+      Voigt6 sigma = sums.stress;
+      if constexpr (Condition::kMirrorStress) {
+        // sigma_w = R sigma R, R = I - 2 n n^T: the normal-tangential shear changes sign
         Mat3 R = Mat3::Identity();
         Vec3 n3 = Vec3::Zero();
         n3.template head<D>() = wall.normal;
         R -= 2.0 * n3 * n3.transpose();
         sigma = to_voigt(R * to_matrix(sigma) * R);
       }
-      p_.stress.row(w) = (sigma / sum_w).transpose();
-      // the dummies keep the reference density: a Shepard average would take in the low
-      // density of sparse particles at a thinning front, and sigma_w / rho_w^2 would then
-      // amplify the wall's push on them (energy-injecting ejections, CHANGELOG.md,
-      // 0.1.0); rho_w enters sigma_w / rho_w^2, m_w / rho_w and the viscosity
-      p_.density[w] = rho0;
-      p_.wave_speed[w] = c / sum_w;
+      p_.stress.row(d) = (sigma / sums.weight).transpose();
+      // the reference density (walls.hpp): a Shepard average would take in a thinning front's
+      p_.density[d] = rho0;
+      p_.wave_speed[d] = sums.wave_speed / sums.weight;
     }
   });
 }
@@ -163,17 +156,13 @@ void Simulation<D>::wall_contact(std::ptrdiff_t i, Real dt) {
     Vec<D> v = p_.v(i);
     const Real vn = (v - wall_velocity_[w]).dot(wall.normal);
     if (vn < 0) {
-      // the normal impulse m |vn| that stops the particle also carries friction: Coulomb
-      // walls take up to mu |vn| of the tangential speed (relative to the wall), no-slip
-      // walls all of it. (The friction of the force loop follows the stress at the plane;
-      // a particle held by this constraint instead would otherwise slide freely.)
-      Vec<D> vt = v - wall_velocity_[w] - vn * wall.normal;
-      const Real speed = vt.norm();
-      if (wall.condition == WallCondition::coulomb && speed > 0)
-        vt *= std::max(0.0, 1.0 - wall.friction * (-vn) / speed);
-      else if (wall.condition == WallCondition::no_slip)
-        vt.setZero();
-      const Vec<D> v_new = wall_velocity_[w] + vt;
+      // the normal impulse m |vn| that stops the particle also carries the condition's friction
+      // (wall_conditions.hpp): the force loop's follows the stress at the plane, and a particle
+      // held by this constraint instead would otherwise slide freely
+      const Vec<D> vt = v - wall_velocity_[w] - vn * wall.normal;
+      const Vec<D> v_new = wall_velocity_[w] + with_wall_condition(wall.condition, [&](auto condition) {
+                             return decltype(condition)::template contact_tangential<D>(vt, vn, wall.friction);
+                           });
       p_.velocity.row(i) = v_new.transpose();
       contact_loss_[i] += 0.5 * p_.mass[i] * (v.squaredNorm() - v_new.squaredNorm());
     }

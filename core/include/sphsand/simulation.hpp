@@ -25,6 +25,7 @@
 #include "sphsand/neighbours.hpp"
 #include "sphsand/particles.hpp"
 #include "sphsand/scene.hpp"
+#include "sphsand/wall_conditions.hpp"
 
 namespace sphsand {
 
@@ -149,7 +150,23 @@ class Simulation {
   /// The pairs of this step (Verlet list, rebuilt when stale; the material re-sorted by cell
   /// every sort_interval steps when allow_sort).
   void build_neighbours(bool allow_sort);
+  /// The dummies' rows of each wall (after the wall block's sort), for fill_walls.
+  void index_wall_dummies();
+  /// Every active dummy's velocity (and with !velocity_only its stress, density, wave speed and
+  /// a Coulomb wall's friction) from the material around it, wall by wall with the wall's
+  /// condition (wall_conditions.hpp; simulation_walls.cpp).
   void fill_walls(bool velocity_only);
+  /// The Shepard sums at one dummy: weights, velocity, wave speed, density, stress; with
+  /// FrictionWeights also m_f |n . grad W| and the velocity weighted by it.
+  struct DummyAverage {
+    Real weight = 0, wave_speed = 0, density = 0, friction_weight = 0;
+    Vec<D> velocity = Vec<D>::Zero(), friction_weighted_velocity = Vec<D>::Zero();
+    Voigt6 stress = Voigt6::Zero();
+  };
+  template <bool FrictionWeights>
+  DummyAverage interpolate_at_dummy(std::ptrdiff_t d, bool velocity_only) const;
+  template <class Condition>
+  void fill_wall(std::size_t w, bool velocity_only);
   void compute_forces();
   /// The artificial-stress form of the force loop, fixed at compile time.
   enum class ArtificialStress { off, fourth_power, any_power };
@@ -188,9 +205,11 @@ class Simulation {
   Column viscosity_wave_speed_;        ///< max(c_i, numerics.viscosity_wave_speed_floor), when set
   Column density_rate_;                ///< D rho_i / Dt of the SPH continuity equation
   /// per dummy (row w - n_soil): a Coulomb wall's friction shear over rho_w^2 (a tangential
-  /// vector) and whether it sticks (fill_walls decides, the velocity-only refill reads)
+  /// vector) and whether it sticks or slides (fill_walls decides; the velocity-only refill and
+  /// the force loop read it; none on a wall without a friction law)
   RowBlock<D> wall_friction_shear_;
-  std::vector<char> wall_sticks_;
+  std::vector<DummyFriction> dummy_friction_;
+  std::vector<std::vector<std::int32_t>> dummies_of_wall_;
   Column contact_loss_;                ///< per particle, this step (drift)
   EnergyBook book_;                    ///< this step's per-particle powers (the force loop's)
   Real h_ = 0, w_dx_ = 0;

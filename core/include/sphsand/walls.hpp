@@ -24,6 +24,7 @@
 // velocity, tau_max along the trial). The shear beyond the mirror image, 2 tau, acts on each
 // material neighbour f as the tangential force m_w 2 tau / rho_0^2 (n . grad W); the slip is
 // the material velocity averaged with those weights.
+// Each condition is a policy type (wall_conditions.hpp) chosen once per wall.
 // A no_slip wall is the paper's fixed base: the mirrored velocity and the unmirrored stress
 // make the wall carry the shear of the adjacent material, bounded by its own strength.
 // A wall can move with a prescribed velocity in [motion_start, motion_end) and be removed at
