@@ -108,3 +108,46 @@ def test_a_template_is_named_only_in_its_module_and_the_schema():
         for name in templates.names():
             for quoted in (f'"{name}"', f"'{name}'"):
                 assert quoted not in text, f"{path.relative_to(ROOT)} spells the template {quoted}"
+
+
+def _module_stops(scene) -> list[str]:
+    """The modules of sphsand a scene's resolution enters, in order (a call from another module
+    is a stop; calls inside a module are not)."""
+    import importlib
+
+    resolve = importlib.import_module("sphsand.resolve").resolve
+    resolve(scene)  # the schemas and sets cached: the trace is of the scene's way alone
+    stops: list[str] = []
+
+    def profile(frame, event, arg):
+        if event != "call":
+            return
+        module = frame.f_globals.get("__name__", "")
+        caller = frame.f_back.f_globals.get("__name__", "") if frame.f_back else ""
+        name = module.removeprefix("sphsand.")
+        if module.startswith("sphsand.") and module != caller and (not stops or stops[-1] != name):
+            stops.append(name)
+
+    sys.setprofile(profile)
+    try:
+        resolve(scene)
+    finally:
+        sys.setprofile(None)
+    return stops
+
+
+def test_a_scene_reaches_the_engine_in_one_pass():
+    """The stages of sphsand.resolve in order, each module entered once but sphsand.config, which
+    opens the way (the scene as written) and closes it (the defaults after the template), and
+    sphsand.checks, which a template's checks ask whether a key is set away from its default: a
+    stage that calls back into an earlier one (a default filled twice, the material asked again,
+    a callback into the template) fails here."""
+    material = {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}}
+    column = {"scene": "column", "spacing": 0.01, "material": material, "column": {"aspect_ratio": 1.5}}
+    assert _module_stops(column) == [
+        "resolve", "config", "checks", "materials", "scenes", "templates", "templates.column", "checks",
+        "templates.column", "paper.lube", "templates.layout", "config", "scene_extras"]
+    custom = {"spacing": 0.01, "material": material, "bodies": [{"box": {"lower": [0, 0], "upper": [0.1, 0.1]}}],
+              "walls": [{"name": "base", "normal": [0, 1], "span": [[-0.05, 0], [0.15, 0]]}]}
+    assert _module_stops(custom) == ["resolve", "config", "checks", "materials", "scenes", "templates", "config",
+                                     "scene_extras"]

@@ -9,7 +9,7 @@ import pytest
 
 from sphsand import _core
 from sphsand.config import ConfigError, model_schemas
-from sphsand.materials import at_rest_coefficient, critical_friction_angle, model_defaults, resolve_material
+from sphsand.materials import model_defaults, resolve_material
 
 pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
 
@@ -39,20 +39,20 @@ def _material(model, parameters, density=2000.0):
 def test_the_defaults_come_from_the_schema_entry_and_a_set_or_the_scene_overrides_them():
     assert model_defaults("simsand")["min_pressure"] == 100.0
     mat = resolve_material({"material": {"model": "simsand", "set": "toyoura", "parameters": {"min_pressure": 50.0, "initial_void_ratio": 0.9}}})
-    assert mat["parameters"]["min_pressure"] == 50.0
-    assert mat["parameters"]["max_iterations"] == model_defaults("simsand")["max_iterations"]
+    assert mat.parameters["min_pressure"] == 50.0
+    assert mat.parameters["max_iterations"] == model_defaults("simsand")["max_iterations"]
 
 
 def test_the_model_owns_k0_and_its_friction_angle():
     elastic = _material("linear_elastic", {"youngs_modulus": 1e7, "poisson_ratio": 0.25})
-    assert critical_friction_angle(elastic) == 0.0
-    assert at_rest_coefficient(elastic) == pytest.approx(0.25 / 0.75, rel=1e-15)
+    assert elastic.critical_friction_angle == 0.0
+    assert elastic.at_rest_coefficient == pytest.approx(0.25 / 0.75, rel=1e-15)
     dp = _material("drucker_prager", {"youngs_modulus": 1e7, "poisson_ratio": 0.3, "friction_angle": 30.0})
-    assert critical_friction_angle(dp) == 30.0
-    assert at_rest_coefficient(dp) == pytest.approx(0.5, rel=1e-14)
+    assert dp.critical_friction_angle == 30.0
+    assert dp.at_rest_coefficient == pytest.approx(0.5, rel=1e-14)
     sand = resolve_material({"material": {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.9}}})
-    phi = sand["parameters"]["friction_angle_cs"]
-    assert at_rest_coefficient(sand) == 1.0 - math.sin(math.radians(phi))  # the same bits as Jaky in Python
+    phi = sand.parameters["friction_angle_cs"]
+    assert sand.at_rest_coefficient == 1.0 - math.sin(math.radians(phi))  # the same bits as Jaky in Python
 
 
 @pytest.mark.parametrize("model, parameters, words", [

@@ -82,7 +82,7 @@ def _template(args) -> int:
     from . import templates
     from .config import ConfigError
     from .resolve import resolve
-    from .materials import at_rest_coefficient, resolve_material
+    from .materials import resolve_material
     from .scenes import as_custom
 
     block = templates.get(args.kind).cli_block(args.aspect_ratio)
@@ -100,7 +100,7 @@ def _template(args) -> int:
 
     print(f"# sphsand {args.kind} template, every default filled in (tc = sqrt(hi/g) = {characteristic_time(scene):.4g} s): "
           f"run.t_end = {T_END_TC:g} tc, output every {OUTPUT_INTERVAL_TC:g} tc, rest hold {REST_HOLD_TC:g} tc;\n"
-          f"# initial stress: the K0 state, K0 = {at_rest_coefficient(resolve_material(scene.config)):.4g} (Jaky); the walls it builds: "
+          f"# initial stress: the K0 state, K0 = {resolve_material(scene.config).at_rest_coefficient:.4g} (Jaky); the walls it builds: "
           + "; ".join(f"{w['name']} {w['condition']}" + (f" mu = {w['friction']:.4g}" if w["condition"] == "coulomb" else "")
                       for w in scene.derived["walls"]) + "\n" + text, end="")
     return 0

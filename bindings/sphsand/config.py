@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import functools
+from dataclasses import dataclass
 import re
 from importlib import resources
 from pathlib import Path
@@ -167,20 +168,43 @@ def fill_defaults(config: dict, schema: dict | None = None, node: dict | None = 
     return out
 
 
+@dataclass(frozen=True)
+class WrittenScene:
+    """A scene as written, valid against the schema: the first stage of its way to the engine
+    (sphsand.resolve), what the checks, the material and the template read. Only a template's
+    block is filled (`template_block`, for its expansion); `raw` is as written, for the checks
+    of what was given."""
+
+    raw: dict
+    kind: str             #: `custom` or the template's name
+    dimension: int
+    template_block: dict  #: the template's block with the schema's defaults ({} for a custom scene)
+
+
+def read_scene(source: str | Path | Mapping[str, Any]) -> WrittenScene:
+    """A scene from a YAML path or a mapping (copied), checked against the schema."""
+    raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
+    validate(raw)
+    schema = scene_schema()
+    kind = raw.get("scene", "custom")
+    block = fill_defaults(raw.get(kind, {}), schema, schema["$defs"][kind]) if kind != "custom" else {}
+    return WrittenScene(raw=raw, kind=kind, dimension=int(raw.get("dimension", schema["properties"]["dimension"]["default"])),
+                        template_block=block)
+
+
+def complete(config: dict, filled: str | None = None) -> dict:
+    """The scene in custom form with every default of the schema, checked against it again (what
+    a template wrote must be a valid scene too); the block `filled` (a template's, which the
+    template stage filled and set) is kept as it is."""
+    out = fill_defaults(config)
+    if filled is not None:
+        out[filled] = config[filled]
+    validate(out)
+    return out
+
+
 def load(source: str | Path | Mapping[str, Any]) -> dict:
     """A scene from a YAML path or a mapping: validated, with defaults filled (not yet resolved)."""
     config = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
     validate(config)
     return fill_defaults(config)
-
-
-def set_away(block: dict, key: str, schema_block: str) -> bool:
-    """Whether `block` gives `key` a value other than the scene schema's default for it."""
-    prop = scene_schema()["$defs"][schema_block]["properties"][key]
-    if "$ref" in prop:
-        prop = scene_schema()["$defs"][prop["$ref"].rsplit("/", 1)[-1]]
-    default = prop["default"]
-    value = block.get(key, default)
-    if isinstance(default, dict) and isinstance(value, dict):  # a block: compared with its defaults filled
-        return fill_defaults(value, scene_schema(), prop) != fill_defaults(default, scene_schema(), prop)
-    return value != default

@@ -38,7 +38,7 @@ def model(material="toyoura", e0: float | None = None, parameters: dict | None =
     config = {"material": block}
     validate(config, what="material")
     resolved = resolve_material(fill_defaults(config))
-    return _core.Model({"name": resolved["name"], **resolved["parameters"]})
+    return _core.Model({"name": resolved.name, **resolved.parameters})
 
 
 def _path(kind, material, e0, p0, axial_strain, increment, record_every, parameters):

@@ -16,6 +16,8 @@ engine builds it. Nothing here knows a model by name.
 from __future__ import annotations
 
 import functools
+import math
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -77,11 +79,26 @@ def named_set(name: str) -> dict:
     return dict(_builtin(name), parameters=dict(_builtin(name)["parameters"]))
 
 
-def resolve_material(config: dict) -> dict:
-    """A scene's material block -> {name, density, parameters}: the set, the model's defaults
-    and the given parameters merged, checked, and the density (for SIMSAND from G_s and e0)."""
+@dataclass(frozen=True)
+class Material:
+    """A scene's material, resolved once (the set, the model's defaults and the given parameters
+    merged and checked by the engine's model): what the rest of a scene's way reads of it."""
+
+    name: str                        #: the model
+    density: float                   #: kg/m^3 (for a sand from G_s and e0)
+    parameters: dict = field(hash=False)  #: every parameter of the model
+    critical_friction_angle: float   #: degrees at large strain, 0 without one (the model's)
+    at_rest_coefficient: float       #: K0 under its own weight (the model's: Jaky's 1 - sin(phi_c) for a frictional one)
+    plate_friction: float            #: tan(phi_c / 2), the paper's plate friction (0 without phi_c): the templates' default
+
+
+def resolve_material(config: dict) -> Material:
+    """A scene's material block -> Material: the set, the model's defaults and the given
+    parameters merged, checked, and the density (for SIMSAND from G_s and e0). Refuses a
+    specific gravity that would be ignored."""
     mat = config["material"]
     name = mat["model"]
+    _refuse_ignored_specific_gravity(mat)
     params: dict = {}
     density = mat.get("density")
     if "set" in mat:
@@ -105,13 +122,31 @@ def resolve_material(config: dict) -> dict:
         )
     model = build_model(name, params)  # the model's own checks across its parameters
     if density is None and "initial_void_ratio" in params:  # a sand: the density from G_s and e0
-        gs = mat.get("specific_gravity", scene_schema()["$defs"]["material"]["properties"]["specific_gravity"]["default"])
+        gs = mat.get("specific_gravity", _specific_gravity_default())
         density = gs * WATER_DENSITY / (1.0 + params["initial_void_ratio"])
     if density is None:
         raise ConfigError(f"scene: material.density is missing; model {name!r} needs it (kg/m^3, 100-20000)")
-    return {"name": name, "density": float(density), "parameters": params,
-            "critical_friction_angle": model.critical_friction_angle,
-            "at_rest_coefficient": model.at_rest_coefficient}
+    phi = model.critical_friction_angle
+    return Material(name=name, density=float(density), parameters=params, critical_friction_angle=phi,
+                    at_rest_coefficient=model.at_rest_coefficient,
+                    plate_friction=math.tan(math.radians(phi) / 2) if phi > 0 else 0.0)
+
+
+def _specific_gravity_default() -> float:
+    return scene_schema()["$defs"]["material"]["properties"]["specific_gravity"]["default"]
+
+
+def _refuse_ignored_specific_gravity(mat: dict) -> None:
+    """G_s sets a sand's density from e0 when no density is given: anywhere else it would be ignored."""
+    if "specific_gravity" not in mat or mat["specific_gravity"] == _specific_gravity_default():
+        return
+    if "initial_void_ratio" in parameter_names(mat.get("model", "")) and "density" not in mat:
+        return
+    raise ConfigError(f"scene: material.specific_gravity = {mat['specific_gravity']} would be ignored (it sets "
+                      "the density of a sand from e0 when material.density is not given); allowed: one of "
+                      "density and specific_gravity, specific_gravity with a model that has an "
+                      "initial_void_ratio (" + ", ".join(m for m in model_schemas() if "initial_void_ratio"
+                                                         in parameter_names(m)) + ")")
 
 
 def build_model(name: str, parameters: dict):
@@ -121,15 +156,3 @@ def build_model(name: str, parameters: dict):
         return _core.Model({"name": name, **parameters})
     except ValueError as exc:
         raise ConfigError(f"scene: material.parameters.{exc}") from None
-
-
-def critical_friction_angle(material: dict) -> float:
-    """The friction angle (deg) at large strain of a resolved material, 0 without one: it sets
-    the templates' default wall friction tan(phi/2) (the model's answer, kept by resolve_material)."""
-    return material["critical_friction_angle"]
-
-
-def at_rest_coefficient(material: dict) -> float:
-    """K0 of a resolved material at rest under its own weight (the model's: Jaky's 1 - sin(phi_c)
-    for a frictional model, nu / (1 - nu) for a linear elastic one; kept by resolve_material)."""
-    return material["at_rest_coefficient"]

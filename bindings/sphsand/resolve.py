@@ -1,8 +1,9 @@
-"""Validated scene config -> everything explicit: the resolved config (JSON-serialisable, kept
-in every run record) and the typed engine description (with particle arrays).
-
-Scene templates (``scene: column`` / ``channel``) are expanded first by :mod:`sphsand.scenes`;
-afterwards every scene is a set of bodies and walls.
+"""A scene's way to the engine, stage by stage (resolve): the scene as written and checked
+(sphsand.config, sphsand.checks), its material (sphsand.materials), a template's expansion
+(sphsand.scenes, sphsand.templates), every default (sphsand.config), the lattice, walls and
+domain (here), the initial stress and probe (sphsand.scene_extras); then the resolved config
+(JSON-serialisable, kept in every run record) and the typed engine description (with particle
+arrays).
 """
 
 from __future__ import annotations
@@ -10,14 +11,13 @@ from __future__ import annotations
 import copy
 import logging
 import math
-from pathlib import Path
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core, scene_extras, scenes
+from . import _core, checks, config, materials, scene_extras, scenes
 from .checks import BUILT
-from .config import ConfigError, read_yaml
+from .config import ConfigError
 
 log = logging.getLogger("sphsand")
 
@@ -201,13 +201,23 @@ def _storage_order(config: dict, n: int) -> np.ndarray | None:
     return np.random.default_rng(int(seed)).permutation(n)
 
 
-def resolve(source) -> ResolvedScene:
-    """Scene (path, mapping or loaded config) -> ResolvedScene. A template is expanded first
-    into the bodies, walls, domain, initial stress and probe a custom scene would give; from
-    there every scene takes the same path."""
-    raw = read_yaml(source) if isinstance(source, (str, Path)) else copy.deepcopy(dict(source))
-    config, material = scenes.prepare(raw)
-    template = config.get("scene", "custom") != "custom"
+@dataclass
+class Discretised:
+    """The lattice stage: the material particles in the engine's storage order, the walls and the
+    domain, the gravity and the numerics the engine takes."""
+
+    positions: np.ndarray
+    velocities: np.ndarray
+    storage_order: np.ndarray | None
+    walls: list
+    domain: tuple[list, list]
+    gravity: list
+    numerics: dict
+
+
+def discretise(config: dict) -> Discretised:
+    """A complete scene in custom form -> its particles on the lattice of the spacing (seeded
+    into a storage order if asked), its walls and domain, checked against each other."""
     for key in ("spacing", "bodies"):
         if key not in config:
             raise ConfigError(f"scene: {key} is missing; a custom scene needs spacing, bodies and (optionally) walls")
@@ -219,29 +229,51 @@ def resolve(source) -> ResolvedScene:
         positions, velocities = positions[storage_order], velocities[storage_order]
     _check_output_times(config)
     walls = _walls(config, dim)
-    extras = scene_extras.build(config, positions, material, gravity)
-    lower, upper = _domain(config, positions, walls, dim)
-    numerics = _engine_numerics(config)
+    domain = _domain(config, positions, walls, dim)
+    return Discretised(positions, velocities, storage_order, walls, domain, gravity, _engine_numerics(config))
+
+
+def resolve(source) -> ResolvedScene:
+    """Scene (path, mapping or loaded config) -> ResolvedScene, in stages, each a function of the
+    one before (docs/develop.md, *The data flow*): the scene as written and checked against the
+    schema, its contradictions refused, its material resolved, a template expanded into the
+    bodies, walls, domain, initial stress and probe a custom scene would give, every default
+    filled and the schema checked again, the lattice, and what the scene adds to its bodies."""
+    written = checks.refuse_contradictions(config.read_scene(source))
+    material = materials.resolve_material(written.raw)
+    custom = scenes.expand(written, material)
+    complete = config.complete(custom, filled=None if written.kind == "custom" else written.kind)
+    lattice = discretise(complete)
+    extras = scene_extras.build(complete, lattice.positions, material, lattice.gravity)
+    return assemble(complete, material, lattice, extras)
+
+
+def assemble(complete: dict, material: materials.Material, lattice: Discretised, extras: dict) -> ResolvedScene:
+    """The engine's typed input and the record's resolved scene from the stages' results."""
+    lower, upper = lattice.domain
+    dx = float(complete["spacing"])
     engine = {
-        "spacing": dx, "density": material["density"], "gravity": gravity,
+        "spacing": dx, "density": material.density, "gravity": lattice.gravity,
         "domain": {"lower": lower, "upper": upper},
-        "numerics": numerics,
-        "model": {"name": material["name"], **material["parameters"]},
-        "positions": positions, "velocities": velocities,
-        "walls": walls,
+        "numerics": lattice.numerics,
+        "model": {"name": material.name, **material.parameters},
+        "positions": lattice.positions, "velocities": lattice.velocities,
+        "walls": lattice.walls,
     }
     if "stresses" in extras:
         engine["stresses"] = np.ascontiguousarray(extras.pop("stresses"))
-    resolved = copy.deepcopy(config)
+    resolved = copy.deepcopy(complete)
     resolved["domain"] = {"lower": lower, "upper": upper}
-    resolved["material"] = {**config["material"], "density": material["density"], "parameters": material["parameters"]}
+    resolved["material"] = {**complete["material"], "density": material.density, "parameters": material.parameters}
     resolved["material"].pop("specific_gravity", None)  # the density it gave is recorded
-    resolved["gravity"] = gravity
-    if template:  # the template rebuilds these from the scene: keep the record's scene re-runnable
+    resolved["gravity"] = lattice.gravity
+    if complete.get("scene", "custom") != "custom":  # the template rebuilds these: the record's scene re-runnable
         for key in BUILT:
             resolved.pop(key, None)
-    if storage_order is not None:
-        extras["storage_order"] = storage_order
-    derived = {"domain": {"lower": lower, "upper": upper}, "walls": walls, "n_particles": int(len(positions)),
-               "smoothing_length": numerics["h_over_dx"] * dx}
-    return ResolvedScene(config=resolved, engine=engine, dimension=dim, extras=extras, derived=derived)
+    if lattice.storage_order is not None:
+        extras["storage_order"] = lattice.storage_order
+    derived = {"domain": {"lower": lower, "upper": upper}, "walls": lattice.walls,
+               "n_particles": int(len(lattice.positions)),
+               "smoothing_length": lattice.numerics["h_over_dx"] * dx}
+    return ResolvedScene(config=resolved, engine=engine, dimension=int(complete["dimension"]), extras=extras,
+                         derived=derived)

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import materials
 from .config import ConfigError
+from .materials import Material
 
 #: probe.flow_axis -> (coordinate index, sign)
 AXES = {"x": (0, 1.0), "-x": (0, -1.0), "y": (1, 1.0), "-y": (1, -1.0)}
@@ -28,7 +28,7 @@ def geostatic_stress(positions: np.ndarray, surface: float, rho: float, g: float
     return stress
 
 
-def build(config: dict, positions: np.ndarray, material: dict, gravity: list) -> dict:
+def build(config: dict, positions: np.ndarray, material: Material, gravity: list) -> dict:
     """{"stresses": (n, 6) array, "geometry": probe geometry} as the scene asks for them."""
     extras: dict = {}
     dx, dim = float(config["spacing"]), positions.shape[1]
@@ -39,12 +39,12 @@ def build(config: dict, positions: np.ndarray, material: dict, gravity: list) ->
         if g == 0 or any(abs(c) > 1e-12 * g for c in gravity[:-1]):
             raise ConfigError(f"scene: geostatic_stress with gravity = {gravity}; allowed: gravity along the last "
                               "(vertical) axis, non-zero")
-        k0 = float(spec["k0"]) if "k0" in spec else materials.at_rest_coefficient(material)
+        k0 = float(spec["k0"]) if "k0" in spec else material.at_rest_coefficient
         surface = float(spec.get("surface", top))
         if surface < top - 0.5 * dx - 1e-12:
             raise ConfigError(f"scene: geostatic_stress.surface = {surface} lies below the top of the bodies "
                               f"({top:g} m); allowed: surface >= {top:g}")
-        extras["stresses"] = geostatic_stress(positions, surface, material["density"], g, k0)
+        extras["stresses"] = geostatic_stress(positions, surface, material.density, g, k0)
     if "probe" in config:
         spec = config["probe"]
         axis, sign = AXES[spec["flow_axis"]]

@@ -11,7 +11,8 @@ import copy
 
 from . import materials, templates
 from .checks import refuse_contradictions
-from .config import ConfigError, fill_defaults, scene_schema, validate
+from .config import ConfigError, WrittenScene, complete, read_scene
+from .materials import Material
 from .templates import layout
 
 #: what a template sets where the schema's default would not do (docs/scenes.md lists it)
@@ -22,35 +23,30 @@ TEMPLATE_DEFAULTS = {
 }
 
 
-def prepare(raw: dict) -> tuple[dict, dict]:
-    """A scene as written -> (the scene in custom form with every default, the resolved material).
-    In this order, once: the schema, the checks of what is given (sphsand.checks), the template's
-    expansion (it sets what the schema's defaults would not do), the schema's defaults, and the
-    schema again on the expanded scene."""
-    validate(raw)
-    refuse_contradictions(raw)
-    material = materials.resolve_material(raw)
-    if raw.get("scene", "custom") == "custom":
-        return fill_defaults(copy.deepcopy(raw)), material
-    expanded = expand(raw, material)
-    config = fill_defaults(expanded)
-    config[expanded["scene"]] = expanded[expanded["scene"]]  # the template's block as the template filled it
-    validate(config)  # what the template wrote is a valid scene too
-    return config, material
-
-
-def expand(raw: dict, material: dict) -> dict:
-    """A template scene (`raw` as written, validated and checked; `material` resolved) -> the
-    scene as a custom one would write it: bodies, walls, domain, geostatic_stress and probe, with
-    the template's own block and run defaults (the other defaults are filled afterwards,
-    sphsand.scenes.prepare)."""
+def expand(scene: WrittenScene, material: Material) -> dict:
+    """The template stage of a scene's way to the engine (sphsand.resolve): the scene as written
+    (checked) -> the scene as a custom one would write it. A template refuses what its block
+    contradicts, fills its block once from the schema, and builds bodies, walls, domain,
+    geostatic_stress and probe with its run defaults (sphsand.templates.layout); a custom scene
+    is taken as written. Either way a block of a template the scene is not is refused."""
+    raw, kind = scene.raw, scene.kind
+    for block in templates.names():
+        if block in raw and kind != block:
+            if kind == "custom":
+                raise ConfigError(f"scene: {block} block given with scene = 'custom' (it would be ignored); allowed: "
+                                  f"scene = {block!r} to use the template, or bodies, walls, geostatic_stress and probe")
+            raise ConfigError(f"scene: {block} block given with scene = {kind!r}; allowed: {kind}")
     config = copy.deepcopy(raw)
-    kind = config["scene"]
+    if kind == "custom":
+        return config
+    template = templates.get(kind)
+    template.checks(raw)
     if "spacing" not in config:
         raise ConfigError(f"scene: spacing is missing; scene = {kind!r} needs the particle spacing (m)")
-    dim = int(config.get("dimension", scene_schema()["properties"]["dimension"]["default"]))
+    dim = scene.dimension
     config["gravity"] = config.get("gravity", [0.0] * (dim - 1) + [-9.81])
-    geometry = templates.get(kind).expand(config, material, dim)
+    config[kind] = copy.deepcopy(scene.template_block)  # filled by the first stage (sphsand.config.read_scene)
+    geometry = template.expand(config, material, dim)
     layout.build(config, geometry, kind, material, dim)
     return config
 
@@ -58,11 +54,12 @@ def expand(raw: dict, material: dict) -> dict:
 def as_custom(raw: dict) -> dict:
     """A template scene (as written) as the custom scene it expands into (bodies, walls, domain,
     geostatic_stress and probe given explicitly): the same run, a starting point for one's own."""
-    expanded, material = prepare(raw)
+    scene = refuse_contradictions(read_scene(raw))
+    material = materials.resolve_material(scene.raw)
+    expanded = complete(expand(scene, material), filled=scene.kind)
     custom = {k: v for k, v in expanded.items() if k not in (*templates.names(), "scene")}
     custom["walls"] = [{k: v for k, v in w.items() if k != "friction" or w["condition"] == "coulomb"}
                        for w in expanded["walls"]]
     custom["scene"] = "custom"
-    custom["material"] = {"model": material["name"], "density": material["density"],
-                          "parameters": material["parameters"]}
+    custom["material"] = {"model": material.name, "density": material.density, "parameters": material.parameters}
     return custom

@@ -204,6 +204,7 @@ $defs:
     type: object
     description: "how the column's gate opens at the release"
     additionalProperties: false
+    default: {}
     properties:
       mode: {enum: [remove, lift, slide], default: remove, description: "remove: the gate vanishes at t = 0; lift: it rises at `speed`; slide: it moves away horizontally at `speed`"}
       speed: {unit: "m/s", type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "lift/slide speed (m/s)"}

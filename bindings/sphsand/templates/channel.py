@@ -5,8 +5,8 @@ runner's damped geostatic stage."""
 
 from __future__ import annotations
 
-from ..config import fill_defaults, scene_schema
-from .layout import Layout, boundary, friction_default
+from ..materials import Material
+from .layout import Layout, MovingWall, boundary
 
 NAME = "channel"
 GRID_KEY = "height"  #: the key of the block a study's a sets (height = a length)
@@ -23,22 +23,16 @@ def checks(raw: dict) -> None:
     """The channel block has no contradictions beyond the schema's."""
 
 
-def _moving_wall(speed: float):
-    def moving_wall(length, height, margin, x_end, normal):
-        return "moving_wall", {"velocity": normal(speed, 0.0), "removal_time": (x_end - length) / speed}
-    return moving_wall
-
-
-def expand(config: dict, material: dict, dim: int) -> Layout:
-    mu_default = friction_default(material)
-    ch = fill_defaults(config.get(NAME, {}), scene_schema(), scene_schema()["$defs"][NAME])
-    config[NAME] = ch
+def expand(config: dict, material: Material, dim: int) -> Layout:
+    """The channel's geometry from its block (filled by the template stage, set in place here)."""
+    mu_default = material.plate_friction
+    ch = config[NAME]
     length, height = float(ch["length"]), float(ch["height"])
     base = boundary(ch, "base", NAME, mu_default)
     mu_wall = ch.setdefault("wall_friction", mu_default)
     return Layout(length=length, height=height, reference_length=length, initial_height=height,
                   runout_room=float(ch["runout_room"]), base=base, sides={"condition": "free_slip"},
-                  wall_friction=mu_wall, moving_wall=_moving_wall(float(ch["wall_speed"])),
+                  wall_friction=mu_wall, moving_wall=MovingWall("moving_wall", "slide_from_body", float(ch["wall_speed"])),
                   thickness=0.05 if dim == 3 else 0.0,
                   size_keys={"length": lambda size: f"channel.length = {size:.6g}",
                              "height": lambda size: f"channel.height = {size:.6g}",

@@ -7,9 +7,11 @@ runner's damped geostatic stage."""
 
 from __future__ import annotations
 
-from ..config import ConfigError, fill_defaults, scene_schema, set_away
+from ..checks import set_away
+from ..config import ConfigError, scene_schema
+from ..materials import Material
 from ..paper.lube import lube_runout  # the domain's length: room for Lube's runout
-from .layout import Layout, boundary, friction_default
+from .layout import Layout, MovingWall, boundary
 
 NAME = "column"
 GRID_KEY = "aspect_ratio"  #: the key of the block a study's a sets
@@ -37,23 +39,13 @@ def checks(raw: dict) -> None:
                               "ignored); allowed: slab_thickness with dimension: 3")
 
 
-def _moving_gate(gate: dict):
-    def moving_wall(length, height, margin, x_end, normal):
-        if gate["mode"] == "remove":
-            return "gate", {"removal_time": 0.0}
-        if gate["mode"] == "lift":
-            return "gate", {"velocity": normal(0.0, gate["speed"]), "removal_time": (height + margin) / gate["speed"]}
-        return "gate", {"velocity": normal(gate["speed"], 0.0), "removal_time": x_end / gate["speed"]}
-    return moving_wall
-
-
-def expand(config: dict, material: dict, dim: int) -> Layout:
-    if "aspect_ratio" not in config.get(NAME, {}):
+def expand(config: dict, material: Material, dim: int) -> Layout:
+    """The column's geometry from its block (filled by the template stage, set in place here)."""
+    col = config[NAME]
+    if "aspect_ratio" not in col:
         raise ConfigError("scene: column.aspect_ratio is missing; scene = 'column' needs the column's "
                           "aspect ratio a = hi / di (0 < a <= 20)")
-    mu_default = friction_default(material)
-    col = fill_defaults(config.get(NAME, {}), scene_schema(), scene_schema()["$defs"][NAME])
-    config[NAME] = col
+    mu_default = material.plate_friction
     a, di = float(col["aspect_ratio"]), float(col["base_length"])
     hi = a * di
     room = col.setdefault("runout_room", max(2.0, 2.5 * lube_runout(a) + 1.0))
@@ -62,11 +54,12 @@ def expand(config: dict, material: dict, dim: int) -> Layout:
     if dim != 3:
         col.pop("side_walls")  # plane strain has none
     mu_wall = col.setdefault("wall_friction", mu_default)
-    gate = fill_defaults(col.get("gate", {}), scene_schema(), scene_schema()["$defs"]["gate"])
+    gate = col["gate"]
     col["gate"] = {"mode": "remove"} if gate["mode"] == "remove" else gate
     thickness = float(col.get("slab_thickness", 0.05)) if dim == 3 else 0.0
     return Layout(length=di, height=hi, reference_length=di, initial_height=hi, runout_room=room, base=base,
-                  sides=sides, wall_friction=mu_wall, moving_wall=_moving_gate(gate), thickness=thickness,
+                  sides=sides, wall_friction=mu_wall, thickness=thickness,
+                  moving_wall=MovingWall("gate", gate["mode"], float(gate.get("speed", 0.0))),
                   size_keys={"length": lambda size: f"column.base_length = {size:.6g}",
                              "height": lambda size: f"column.aspect_ratio = {size / di:.6g}",
                              "thickness": lambda size: f"column.slab_thickness = {size:.6g}"})

@@ -18,8 +18,8 @@ from typing import Callable
 
 import numpy as np
 
-from .. import materials
-from ..config import ConfigError, fill_defaults, scene_schema
+from ..config import ConfigError
+from ..materials import Material
 
 # the run a template sets, in units of tc = sqrt(hi / g) (Lube et al. 2005 find rest by about 3 tc)
 T_END_TC, OUTPUT_INTERVAL_TC, REST_HOLD_TC = 8.0, 0.05, 0.25
@@ -35,12 +35,36 @@ DEFAULTS = {
 }
 
 
+@dataclass(frozen=True)
+class MovingWall:
+    """The wall at x = length that opens the material at the release: removed at once
+    (`remove`), lifted at `speed` until it clears the walls' top (`lift`), or moved away along
+    the base at `speed`, removed once it has travelled to the base's far end (`slide`: its
+    distance counted from the back wall; `slide_from_body`: from the body's face)."""
+
+    name: str
+    mode: str
+    speed: float = 0.0
+
+    def motion(self, length: float, height: float, margin: float, x_end: float, normal: Callable) -> dict:
+        """The wall's keyword arguments (velocity, removal_time) for a material `length` x `height`
+        whose walls reach `margin` past it and whose base ends at `x_end`."""
+        if self.mode == "remove":
+            return {"removal_time": 0.0}
+        if self.mode == "lift":
+            return {"velocity": normal(0.0, self.speed), "removal_time": (height + margin) / self.speed}
+        if self.mode == "slide":
+            return {"velocity": normal(self.speed, 0.0), "removal_time": x_end / self.speed}
+        if self.mode == "slide_from_body":
+            return {"velocity": normal(self.speed, 0.0), "removal_time": (x_end - length) / self.speed}
+        raise ValueError(f"moving wall mode {self.mode!r}")
+
+
 @dataclass
 class Layout:
     """A template's geometry: the material's rectangle `length` x `height` (m) from the corner of
     the back wall and the base, the runout room beyond it (in lengths), the base's and the side
-    planes' conditions, the walls' friction, di and hi of the normalisation, and the moving wall
-    (`moving_wall(length, height, margin, x_end, normal) -> (name, keyword arguments of wall)`)."""
+    planes' conditions, the walls' friction, di and hi of the normalisation, and the moving wall."""
 
     length: float
     height: float
@@ -50,30 +74,24 @@ class Layout:
     base: dict
     sides: dict
     wall_friction: float
-    moving_wall: Callable
+    moving_wall: MovingWall
     thickness: float = 0.0
     #: {side: f(size) -> the template's keys at the values that give that size}, for the errors
     size_keys: dict = field(default_factory=dict)
-
-
-def friction_default(material: dict) -> float:
-    """tan(phi_c / 2), the paper's plate friction, of a resolved material (0 without a friction angle)."""
-    phi = materials.critical_friction_angle(material)
-    return math.tan(math.radians(phi) / 2) if phi > 0 else 0.0
 
 
 def wall(name, normal, a, b, friction, role="fixed", condition="coulomb", **kw) -> dict:
     w = {"name": name, "normal": normal, "span": [a, b], "condition": condition, "role": role, **kw}
     if condition == "coulomb":  # a friction is meaningful for a Coulomb wall only
         w["friction"] = friction
-    return fill_defaults(w, scene_schema(), scene_schema()["$defs"]["wall"])
+    return w  # the schema's defaults come with the scene's (sphsand.config.complete)
 
 
 def boundary(block: dict, key: str, kind: str, mu_default: float) -> dict:
     """The condition of the template's `key` boundary, `base` (the paper's fixed base by default)
     or `side_walls` (the paper's symmetry planes by default); a friction is meaningful for a
     Coulomb one only, and defaults to the plates' tan(phi_c / 2)."""
-    spec = fill_defaults(block.get(key, {}), scene_schema(), scene_schema()["$defs"][key])
+    spec = block[key]  # filled by the template stage (sphsand.scenes.expand)
     if "friction" in spec and spec["condition"] != "coulomb":
         raise ConfigError(f"scene: {kind}.{key}.friction = {spec['friction']} contradicts {kind}.{key}.condition = "
                           f"{spec['condition']!r} (no friction law on that boundary); allowed: friction with "
@@ -93,7 +111,7 @@ def run_defaults(run: dict, tc: float) -> None:
     run.setdefault("rest", {"hold_time": REST_HOLD_TC * tc})
 
 
-def build(config: dict, layout: Layout, kind: str, material: dict, dim: int) -> None:
+def build(config: dict, layout: Layout, kind: str, material: Material, dim: int) -> None:
     """Writes into `config` what the layout makes: bodies, walls, domain, the run's defaults,
     geostatic_stress and probe (the scene as a custom one would write it)."""
     dx = float(config["spacing"])
@@ -131,8 +149,8 @@ def build(config: dict, layout: Layout, kind: str, material: dict, dim: int) -> 
              condition=base["condition"]),
         wall("back", normal(1, 0), *span(0.0, 0.0, 0.0, top), mu_wall),
     ]
-    name, moving = layout.moving_wall(length, height, margin, x_end, normal)
-    walls.append(wall(name, normal(-1, 0), *span(length, 0.0, length, top), mu_wall, role="gate", **moving))
+    walls.append(wall(layout.moving_wall.name, normal(-1, 0), *span(length, 0.0, length, top), mu_wall, role="gate",
+                      **layout.moving_wall.motion(length, height, margin, x_end, normal)))
     if dim == 3:
         for plane, y, ny in (("symmetry_front", 0.0, 1.0), ("symmetry_back", thickness, -1.0)):
             walls.append(wall(plane, [0.0, ny, 0.0], [-margin, y, -margin], [x_end, y, top],
@@ -144,7 +162,7 @@ def build(config: dict, layout: Layout, kind: str, material: dict, dim: int) -> 
     hi, di = layout.initial_height, layout.reference_length
     tc = math.sqrt(hi / g) if g > 0 else 1.0
     run_defaults(config.setdefault("run", {}), tc)
-    config["geostatic_stress"] = {"surface": height, "k0": materials.at_rest_coefficient(material)}
+    config["geostatic_stress"] = {"surface": height, "k0": material.at_rest_coefficient}
     config["probe"] = {"origin": [0.0] * dim, "flow_axis": "x", "reference_length": di, "initial_height": hi}
 
 
