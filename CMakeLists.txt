@@ -3,6 +3,7 @@ project(sphsand VERSION ${SKBUILD_PROJECT_VERSION} LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 option(SPHSAND_NATIVE "Compile with -march=native (local or cluster builds only, never wheels)" OFF)
+option(SPHSAND_RETURN_COUNTERS "Count SIMSAND's stress-update paths (benchmarks/count_returns.py; measurement builds only)" OFF)
 
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
@@ -55,6 +56,9 @@ target_compile_options(sphsand_core PRIVATE -Wall -Wextra)
 # square roots can share vector instructions; IEEE sqrt is correctly rounded either way, so the
 # results are the same to the last bit
 target_compile_options(sphsand_core PRIVATE -fno-math-errno)
+if(SPHSAND_RETURN_COUNTERS)
+  target_compile_definitions(sphsand_core PUBLIC SPHSAND_RETURN_COUNTERS)
+endif()
 
 pybind11_add_module(_core MODULE
   bindings/module.cpp
@@ -71,7 +75,7 @@ file(GLOB_RECURSE SPHSAND_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/core/*.hpp ${CMAKE_SOURCE_DIR}/core/*.cpp
      ${CMAKE_SOURCE_DIR}/bindings/*.hpp ${CMAKE_SOURCE_DIR}/bindings/*.cpp)
 list(APPEND SPHSAND_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/CMakeLists.txt)
-set(SPHSAND_BUILD_OPTIONS "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION};${CMAKE_BUILD_TYPE};${CMAKE_CXX_FLAGS};${CMAKE_CXX_FLAGS_RELEASE};native=${SPHSAND_NATIVE};ipo=${CMAKE_INTERPROCEDURAL_OPTIMIZATION}")
+set(SPHSAND_BUILD_OPTIONS "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION};${CMAKE_BUILD_TYPE};${CMAKE_CXX_FLAGS};${CMAKE_CXX_FLAGS_RELEASE};native=${SPHSAND_NATIVE};counters=${SPHSAND_RETURN_COUNTERS};ipo=${CMAKE_INTERPROCEDURAL_OPTIMIZATION}")
 string(REPLACE ";" "|" SPHSAND_BUILD_OPTIONS_TEXT "${SPHSAND_BUILD_OPTIONS}")
 string(REPLACE ";" "|" SPHSAND_ENGINE_SOURCES_TEXT "${SPHSAND_ENGINE_SOURCES}")
 set(SPHSAND_IDENTITY_HEADER ${CMAKE_BINARY_DIR}/generated/sphsand_engine_identity.hpp)

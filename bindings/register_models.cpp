@@ -3,6 +3,9 @@
 #include "register.hpp"
 #include "sphsand/element_driver.hpp"
 #include "sphsand/models/registry.hpp"
+#ifdef SPHSAND_RETURN_COUNTERS
+#include "../core/src/simsand_counters.hpp"
+#endif
 
 namespace sphsand::bind {
 
@@ -85,6 +88,24 @@ void register_models(py::module_& m) {
 
   // Test hooks (tests/test_simsand.py): SIMSAND's internals at one point; not part of the API
   py::module_ testing = m.def_submodule("testing", "test hooks: SIMSAND's internals at one point (not part of the API)");
+#ifdef SPHSAND_RETURN_COUNTERS
+  // a measurement build's counts of SIMSAND's stress-update paths (simsand_counters.hpp)
+  testing.def("simsand_return_counters", [] {
+    namespace sc = simsand_counters;
+    const sc::Block b = sc::total();
+    static const char* names[] = {"points", "by_point_large", "by_point_failed", "substeps", "substep_apex",
+                                  "substep_elastic", "substep_plastic", "newton_evaluations", "newton_to_apex",
+                                  "largest_normal", "largest_shear", "point_updates", "point_substep_levels",
+                                  "point_last_resort", "cutting_plane_calls", "cutting_plane_failures"};
+    static_assert(sizeof(names) / sizeof(names[0]) == sc::kCount);
+    py::dict out;
+    for (int k = 0; k < sc::kCount; ++k) out[names[k]] = b.count[k];
+    out["substeps_per_point"] = std::vector<long>(b.substeps_per_point.begin(), b.substeps_per_point.end());
+    out["evaluations_per_solve"] = std::vector<long>(b.evaluations_per_solve.begin(), b.evaluations_per_solve.end());
+    return out;
+  });
+  testing.def("simsand_reset_return_counters", [] { simsand_counters::reset(); });
+#endif
   testing.def("simsand_update_path", [](const ConstitutiveModel& mdl, const Voigt6& stress, const Voigt6& de,
                                         const std::vector<double>& state) {
     // update() of a SIMSAND point, with the integration path it took (engine convention)

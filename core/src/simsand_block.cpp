@@ -16,6 +16,7 @@
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_counters.hpp"
 #include "simsand_newton.hpp"
 
 namespace sphsand {
@@ -59,7 +60,9 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
       --ss.remaining;
       Voigt6 sig_out;
       Real eps_d_out;
+      SIMSAND_COUNT(substeps);
       if (!begin_return(r, ss.sig, ss.deps, ss.e, ss.eps_d, sig_out, eps_d_out)) return true;
+      SIMSAND_COUNT(substep_apex);
       ss.sig = sig_out;
       ss.e = r.void_ratio;
       ss.eps_d = eps_d_out;
@@ -69,12 +72,21 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
   for (std::ptrdiff_t k = 0; k < n; ++k) {  // the first sub-steps' trial states
     const Voigt6 deps = -strain_increment[k];
     const Real largest = deps.cwiseAbs().maxCoeff();
+#ifdef SPHSAND_RETURN_COUNTERS
+    SIMSAND_COUNT(points);
+    Eigen::Index largest_at = 0;
+    deps.cwiseAbs().maxCoeff(&largest_at);
+    if (largest_at < 3) SIMSAND_COUNT(largest_normal);
+    else SIMSAND_COUNT(largest_shear);
+#endif
     // more than kMaxLaneSubsteps sub-steps, or a NaN increment (it fails the test): update_point
     if (!(largest <= kMaxLaneSubsteps * p_.max_substep_strain)) {
+      SIMSAND_COUNT(by_point_large);
       by_point[k] = true;
       continue;
     }
     const int n_sub = substep_count(largest);
+    SIMSAND_HISTOGRAM(substeps_per_point, n_sub);
     NewtonReturn& r = pending[n_pending];
     SubSteps& ss = progress[k];
     ss.remaining = n_sub;
@@ -123,6 +135,7 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
           step = ReturnStep::pending;
         }
         if (step == ReturnStep::failed) {  // update_point starts again from the point's inputs
+          SIMSAND_COUNT(by_point_failed);
           by_point[k] = true;
           continue;
         }

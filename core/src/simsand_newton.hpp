@@ -10,6 +10,7 @@
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_counters.hpp"
 #include "simsand_strength.hpp"
 
 namespace sphsand {
@@ -98,14 +99,18 @@ inline Simsand::ReturnStep Simsand::advance(NewtonReturn& r, Radial& m, bool wit
   const Real r2 = q - m.m_peak * chi * p;
   const Real tol_f = p_.yield_tolerance * m.pe;
   if (r.iteration == 0 && r2 <= tol_f) {  // elastic
+    SIMSAND_COUNT(substep_elastic);
     sig_out = r.s_trial + r.p_trial * identity_voigt();
     eps_d_out = r.eps_d_start;
     return ReturnStep::done;
   }
+  SIMSAND_COUNT(newton_evaluations);
   if (!with_pt) add_phase_transformation(m, r.s3);
   const Real eta = q / m.pe;
   const Real r1 = p - r.p_trial + dl * KA * (m.m_pt - eta);
   if (std::abs(r2) <= tol_f && std::abs(r1) <= 1e-10 * m.pe) {
+    SIMSAND_COUNT(substep_plastic);
+    SIMSAND_HISTOGRAM(evaluations_per_solve, r.iteration + 1);
     sig_out = r.s_trial * (q / r.q_trial) + p * identity_voigt();
     eps_d_out = kappa;
     return ReturnStep::done;
@@ -120,6 +125,8 @@ inline Simsand::ReturnStep Simsand::advance(NewtonReturn& r, Radial& m, bool wit
   r.p = p + (j12 * r2 - j22 * r1) / det;
   r.dl = dl + (j21 * r1 - j11 * r2) / det;
   if (r.p <= p_.tension_cutoff) {  // the return heads into tension: the apex (docs/method.md),
+    SIMSAND_COUNT(newton_to_apex);
+    SIMSAND_HISTOGRAM(evaluations_per_solve, r.iteration + 1);
     eps_d_out = r.eps_d_start + r.q_trial / (3.0 * G);  // as the cutting plane (Ortiz & Simo 1986)
     sig_out = p_.tension_cutoff * identity_voigt();      // 1.3 does
     return ReturnStep::done;

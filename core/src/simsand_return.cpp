@@ -6,6 +6,7 @@
 
 #include "sphsand/models/simsand.hpp"
 #include "sphsand/tensor.hpp"
+#include "simsand_counters.hpp"
 #include "simsand_newton.hpp"
 
 namespace sphsand {
@@ -26,13 +27,21 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
   NewtonReturn r;
   Voigt6 sig_out;
   Real eps_d_out;
-  if (!begin_return(r, sig, deps, e, eps_d, sig_out, eps_d_out)) {
+  SIMSAND_COUNT(substeps);
+  const bool apex = begin_return(r, sig, deps, e, eps_d, sig_out, eps_d_out);
+  if (apex) SIMSAND_COUNT(substep_apex);
+  if (!apex) {
     for (;;) {
       // M_pt only once the point is known to yield (an elastic point needs M_p alone)
       Radial m = radial(r.p, r.void_ratio, r.s3, r.iteration > 0);
       const ReturnStep step = advance(r, m, r.iteration > 0, sig_out, eps_d_out);
       if (step == ReturnStep::done) break;
-      if (step == ReturnStep::failed) return substep_cutting_plane(sig, deps, e, eps_d);
+      if (step == ReturnStep::failed) {
+        SIMSAND_COUNT(cutting_plane_calls);
+        const bool ok = substep_cutting_plane(sig, deps, e, eps_d);
+        if (!ok) SIMSAND_COUNT(cutting_plane_failures);
+        return ok;
+      }
     }
   }
   sig = sig_out;
@@ -47,6 +56,7 @@ void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State
 
 Simsand::UpdatePath Simsand::update_point_traced(Voigt6& stress, const Voigt6& strain_increment,
                                                  State& state) const {
+  SIMSAND_COUNT(point_updates);
   const Voigt6 sig0 = -stress;            // sigma' = -sigma: compression positive from here on
   const Voigt6 deps = -strain_increment;  // compression positive strain increment
   const Real largest = deps.cwiseAbs().maxCoeff();
@@ -55,9 +65,11 @@ Simsand::UpdatePath Simsand::update_point_traced(Voigt6& stress, const Voigt6& s
     Voigt6 sig = sig0;
     Real e = state[0], eps_d = state[1];
     bool ok = true;
+    if (level > 0) SIMSAND_COUNT(point_substep_levels);
     for (int k = 0; k < n_sub && ok; ++k) ok = substep(sig, deps / n_sub, e, eps_d);
     if (ok || level == 3) {
       if (!ok) {  // last resort: project radially onto the yield surface at fixed p'
+        SIMSAND_COUNT(point_last_resort);
         const SimsandPoint r = evaluate(sig, e, eps_d);
         const Real target = std::max(r.hardening * r.p, 0.0);
         if (r.q > target && r.q > 0) {
