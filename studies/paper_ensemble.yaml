@@ -4,7 +4,8 @@
 # converged values of docs/validation.md, "Choosing a resolution"; cfl 0.8 as the ladders measured it.
 # The report judges every density order of the paper's claims by the ensembles (holds / reversed /
 # not resolved: a difference of two means beyond twice their combined standard error).
-# Long: about 5 core-hours (under 3 h on two cores), most of it a = 7 and 9.
+# Long: about 9 core-hours (4-5 h on two cores), most of it a = 7 and 9 (a = 9: about 1,000 s of
+# CPU a member on the 2-core Intel Xeon VM under load).
 name: paper_ensemble
 description: "Yin et al. (2018) grid, a in {0.5, 1, 1.5, 3, 7, 9} x e0 in {0.75, 0.85, 0.95, 1.05}, dx = 3.125 mm, four-member round-off ensembles"
 scene:
