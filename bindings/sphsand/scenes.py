@@ -26,7 +26,7 @@ TEMPLATE_DEFAULTS = {
 def expand(scene: WrittenScene, material: Material) -> dict:
     """The template stage of a scene's way to the engine (sphsand.resolve): the scene as written
     (checked) -> the scene as a custom one would write it. A template refuses what its block
-    contradicts, fills its block once from the schema, and builds bodies, walls, domain,
+    contradicts, takes its block as the first stage filled it, and builds bodies, walls, domain,
     geostatic_stress and probe with its run defaults (sphsand.templates.layout); a custom scene
     is taken as written. Either way a block of a template the scene is not is refused."""
     raw, kind = scene.raw, scene.kind
