@@ -20,11 +20,14 @@ import pytest
 import xarray as xr
 import yaml
 
+from sphsand import checkpoint
+
 pytestmark = [pytest.mark.workflow, pytest.mark.cluster]
 
 ROOT = Path(__file__).resolve().parents[1]
 SITE_WITHOUT_ACCOUNTING = ["--slurm-status-command", "squeue", "--slurm-no-account"]
 COLUMN = {"scene": "column", "material": {"model": "simsand", "set": "toyoura"}}
+MAX_PIECES = 12  # a bound on the test's time (a slow machine needs more pieces), not on progress
 
 
 def snakemake(workdir, study, *args, check=True):
@@ -98,8 +101,8 @@ def test_a_job_killed_at_its_time_limit_resumes_to_the_same_bits(slurm, tmp_path
     default cfl: about 65,000 steps at 500 a second on this project's machines): SLURM's SIGTERM at
     the limit makes the job write a checkpoint; Snakemake reports the job failed with its log and
     finishes the other point (--keep-going, the profile's); status shows the killed point
-    checkpointed; the same command again resumes it (as often as the limit needs), and its
-    record is the uninterrupted run's."""
+    checkpointed; the same command again resumes it (as often as the limit needs on this machine,
+    each killed piece moving the checkpoint on), and its record is the uninterrupted run's."""
     scene = {**COLUMN, "spacing": 0.01}
     study = study_file(tmp_path, "slurm_limit", scene=scene, grid={"aspect_ratio": [0.5, 9.0], "e0": [0.95]},
                        threads=1, runtime=1)
@@ -119,11 +122,17 @@ def test_a_job_killed_at_its_time_limit_resumes_to_the_same_bits(slurm, tmp_path
     status = subprocess.run([sys.executable, "-m", "sphsand", "status", str(study), "--results", str(results)],
                             capture_output=True, text=True)
     assert "checkpointed" in status.stdout and "1 of 2 done" in status.stdout, status.stdout
-    for _ in range(5):  # each piece gets a minute
+    # each piece gets a minute of which start-up takes a part, so how many pieces the column needs
+    # depends on the machine; what must hold is that every killed piece moved the checkpoint on
+    reached = [checkpoint.peek(results / "checkpoints" / f"{label}.npz")["time"]]
+    for _ in range(MAX_PIECES):
         again = on_slurm(workdir, study, check=False)
         if again.returncode == 0:
             break
-    assert again.returncode == 0, again.stdout[-3000:] + again.stderr[-3000:]
+        reached.append(checkpoint.peek(results / "checkpoints" / f"{label}.npz")["time"])
+        print(f"piece {len(reached) - 1}: checkpoint at t = {reached[-1]:.4f} s")
+        assert reached[-1] > reached[-2], f"a piece made no progress: checkpoints at t = {reached} s"
+    assert again.returncode == 0, f"checkpoints at t = {reached} s\n" + again.stdout[-3000:] + again.stderr[-3000:]
     reference.join()
     with xr.open_dataset(results / "runs" / f"{label}.nc") as resumed, \
             xr.open_dataset(tmp_path / "local" / "results" / "slurm_limit" / "runs" / f"{label}.nc") as whole:
