@@ -93,10 +93,11 @@ void register_models(py::module_& m) {
   testing.def("simsand_return_counters", [] {
     namespace sc = simsand_counters;
     const sc::Block b = sc::total();
-    static const char* names[] = {"points", "by_point_large", "by_point_failed", "substeps", "substep_apex",
-                                  "substep_elastic", "substep_plastic", "newton_evaluations", "newton_to_apex",
-                                  "largest_normal", "largest_shear", "point_updates", "point_substep_levels",
-                                  "point_last_resort", "cutting_plane_calls", "cutting_plane_failures"};
+    static const char* names[] = {"points", "by_point_large", "by_point_failed", "lane_finer_levels",
+                                  "substeps", "substep_apex", "substep_elastic", "substep_plastic",
+                                  "newton_evaluations", "newton_to_apex", "largest_normal", "largest_shear",
+                                  "point_updates", "point_substep_levels", "point_last_resort",
+                                  "cutting_plane_calls", "cutting_plane_failures"};
     static_assert(sizeof(names) / sizeof(names[0]) == sc::kCount);
     py::dict out;
     for (int k = 0; k < sc::kCount; ++k) out[names[k]] = b.count[k];

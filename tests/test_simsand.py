@@ -11,6 +11,14 @@ pytestmark = pytest.mark.unit  # the tier (tests/conftest.py)
 PHI_C = np.radians(31.5)
 M_C = 6 * np.sin(PHI_C) / (3 - np.sin(PHI_C))
 P_AT = 101.3e3
+# a low-pressure state (compression positive), an increment of about ten sub-steps (engine
+# convention) and the state variables whose Newton return fails at the increment's own
+# sub-steps (found by a random search: 10 of 20,000 random admissible increments)
+FAILING_RETURN = (np.array([2118.01298619129, 2330.2403411838945, 1510.7731718456066,
+                            -69.72354962151364, -28.994021254916532, -107.89130065420103]),
+                  np.array([0.00089803409980611, 0.00020904641326948445, -0.00016452891687297072,
+                            0.0006364064915544518, 0.00018709600512556651, -0.0009326063876005557]),
+                  np.array([0.9416615390019338, 0.2548480415816153, 0.0, 0.0]))
 
 
 def e_crit(p):
@@ -223,7 +231,9 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
     interleaved (core/src/simsand_block.cpp). Each point must come out exactly as update()
     gives it: elastic, plastic, apex (trial in tension), the Newton iterate heading into
     tension, increments large enough to be sub-stepped (in the block's lanes, up to 64
-    sub-steps, and beyond that by the point update), and near-zero pressure."""
+    sub-steps, and beyond that by the point update), near-zero pressure, and returns that fail
+    at the increment's own sub-steps (taken again four times finer: in the lanes up to 64
+    sub-steps, beyond by the point update)."""
     n = 3000
     stress, de, state = np.zeros((n, 6)), np.zeros((n, 6)), np.zeros((n, 4))
     for i in range(n):
@@ -238,6 +248,11 @@ def test_block_update_is_the_point_update_to_the_last_bit(toyoura, rng):
         stress[i] = -sig
         de[i] = rng.uniform(-1e-4, 1e-4, size=6) * rng.choice([1e-3, 0.1, 1.0, 1.0, 5.0, 30.0, 100.0])
         state[i, :2] = e, eps_d
+    # the failing return of test_every_integration_path_is_reached..., its increment scaled to
+    # 10 and 15 sub-steps (40 and 60 finer: the lanes) and 19 and 47 (finer: the point update)
+    for row, scale in zip((5, 700, 1401, 2999), (1.0, 1.6, 2.0, 5.0)):
+        stress[row], de[row], state[row] = -FAILING_RETURN[0], FAILING_RETURN[1] * scale, FAILING_RETURN[2]
+        assert testing.simsand_update_path(toyoura, stress[row], de[row], list(state[row]))[2] == "sub_stepped"
     block_stress, block_state = toyoura.update_many(stress, de, state)  # 3000 rows, 24 blocks
     kinds = {"elastic": 0, "plastic": 0, "apex": 0}
     for i in range(n):
@@ -273,13 +288,8 @@ def test_every_integration_path_is_reached_and_ends_on_the_yield_surface():
         assert np.array_equal(stress, stress_plain) and list(state) == list(state_plain)
         paths[name] = path
     assert paths == {"normal": "direct", "strict": "last_resort"}
-    # a low-pressure state whose return fails at the increment's own sub-steps (found by a
-    # random search: 10 of 20,000 random admissible increments) is sub-stepped finer
-    sig = np.array([2118.01298619129, 2330.2403411838945, 1510.7731718456066,
-                    -69.72354962151364, -28.994021254916532, -107.89130065420103])
-    de = np.array([0.00089803409980611, 0.00020904641326948445, -0.00016452891687297072,
-                   0.0006364064915544518, 0.00018709600512556651, -0.0009326063876005557])
-    e, eps_d = 0.9416615390019338, 0.2548480415816153
+    # a low-pressure state whose return fails at the increment's own sub-steps is sub-stepped finer
+    sig, de, (e, eps_d, _, _) = FAILING_RETURN
     assert testing.simsand_evaluate(normal, sig, e, eps_d)["f"] <= 0
     stress, state, path = testing.simsand_update_path(normal, -sig, de, [e, eps_d, 0.0, 0.0])
     assert path == "sub_stepped"

@@ -6,10 +6,12 @@
 // solves are evaluated kLanes at a time, so the independent chains of several points overlap in
 // the pipeline. A point whose increment exceeds max_substep_strain goes through its
 // n_sub = ceil(largest component / max_substep_strain) sub-steps in the lanes too, one solve
-// after the other (in a collapse at cfl 0.8, a quarter of the point updates). Each point goes
-// through exactly the arithmetic of update_point, so the result is the same to the last bit.
-// A point whose Newton solve hands over to the cutting plane, or that needs more than
-// kMaxLaneSubsteps sub-steps, is done by update_point itself (rare).
+// after the other (in a collapse at cfl 0.8, a quarter of the point updates), and a point whose
+// Newton solve fails starts again from its inputs at four times finer sub-steps, still in the
+// lanes (about one point in a hundred at cfl 0.8). Each point goes through exactly the
+// arithmetic of update_point, so the result is the same to the last bit. A point that needs
+// more than kMaxLaneSubsteps sub-steps, or the finest level (where the cutting plane may take
+// a sub-step), is done by update_point_from at that level (rare).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,15 +39,21 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
   // a point's way through its sub-steps, by its row in the block: the sub-steps after the
   // current one, the sub-step's increment and the state at the current one's start
   // (compression positive)
+  // (compression positive), and the level of sub-steps (0: the increment's own, each next one
+  // four times finer) with its count
   struct SubSteps {
     int remaining;
     Voigt6 deps, sig;
     Real e, eps_d;
+    int level, n_sub;
   };
   std::array<NewtonReturn, kBalanceBlock> pending;
   std::array<SubSteps, kBalanceBlock> progress;
   std::array<std::ptrdiff_t, kBalanceBlock> point_of;
-  std::array<bool, kBalanceBlock> by_point{};  // the fallback or too many sub-steps: update_point
+  // the level from which update_point_from takes the point (too many sub-steps for the lanes,
+  // or the finest level), -1: done in the lanes
+  std::array<int, kBalanceBlock> by_point_from;
+  by_point_from.fill(-1);
   int n_pending = 0;
   auto finish = [&](std::ptrdiff_t k, const Voigt6& sig, Real e, Real eps_d) {
     stress[k] = -sig;  // back to the engine's convention, as update_point does
@@ -69,6 +77,21 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
     }
     return false;
   };
+  // the point's sub-steps at `level` from its inputs, up to the first trial with a return to
+  // solve (true, in r) or to its end (false: the point is finished)
+  auto start_level = [&](NewtonReturn& r, std::ptrdiff_t k, int level, int n_sub) {
+    SubSteps& ss = progress[k];
+    ss.level = level;
+    ss.n_sub = n_sub;
+    ss.remaining = n_sub;
+    ss.deps = (-strain_increment[k]) / n_sub;  // update_point's deps / n_sub: exact for n_sub = 1
+    ss.sig = -stress[k];
+    ss.e = state[k][0];
+    ss.eps_d = state[k][1];
+    if (next_substep(r, ss)) return true;
+    finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
+    return false;
+  };
   for (std::ptrdiff_t k = 0; k < n; ++k) {  // the first sub-steps' trial states
     const Voigt6 deps = -strain_increment[k];
     const Real largest = deps.cwiseAbs().maxCoeff();
@@ -82,23 +105,12 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
     // more than kMaxLaneSubsteps sub-steps, or a NaN increment (it fails the test): update_point
     if (!(largest <= kMaxLaneSubsteps * p_.max_substep_strain)) {
       SIMSAND_COUNT(by_point_large);
-      by_point[k] = true;
+      by_point_from[k] = 0;
       continue;
     }
     const int n_sub = substep_count(largest);
     SIMSAND_HISTOGRAM(substeps_per_point, n_sub);
-    NewtonReturn& r = pending[n_pending];
-    SubSteps& ss = progress[k];
-    ss.remaining = n_sub;
-    ss.deps = deps / n_sub;  // exact for n_sub = 1
-    ss.sig = -stress[k];
-    ss.e = state[k][0];
-    ss.eps_d = state[k][1];
-    if (!next_substep(r, ss)) {
-      finish(k, ss.sig, ss.e, ss.eps_d);  // every sub-step at the apex
-      continue;
-    }
-    point_of[n_pending++] = k;
+    if (start_level(pending[n_pending], k, 0, n_sub)) point_of[n_pending++] = k;
   }
   while (n_pending > 0) {
     int kept = 0;
@@ -134,10 +146,16 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
           }
           step = ReturnStep::pending;
         }
-        if (step == ReturnStep::failed) {  // update_point starts again from the point's inputs
-          SIMSAND_COUNT(by_point_failed);
-          by_point[k] = true;
-          continue;
+        if (step == ReturnStep::failed) {  // again from the point's inputs, four times finer
+          const SubSteps& ss = progress[k];
+          const int level = ss.level + 1, n_sub = 4 * ss.n_sub;
+          if (level == kSubstepLevels - 1 || n_sub > kMaxLaneSubsteps) {
+            SIMSAND_COUNT(by_point_failed);
+            by_point_from[k] = level;
+            continue;
+          }
+          SIMSAND_COUNT(lane_finer_levels);
+          if (!start_level(r, k, level, n_sub)) continue;
         }
         if (kept != first + l) pending[kept] = r;  // slot kept <= first + l: already read
         point_of[kept++] = k;
@@ -146,7 +164,7 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
     n_pending = kept;
   }
   for (std::ptrdiff_t k = 0; k < n; ++k)
-    if (by_point[k]) update_point(stress[k], strain_increment[k], state[k]);
+    if (by_point_from[k] >= 0) update_point_from(by_point_from[k], stress[k], strain_increment[k], state[k]);
 }
 
 }  // namespace sphsand

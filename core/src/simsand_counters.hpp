@@ -15,7 +15,8 @@ namespace sphsand::simsand_counters {
 enum Counter : int {
   points,                  ///< point updates entering the block update
   by_point_large,          ///< handed to update_point: more than the lanes' sub-steps (or NaN)
-  by_point_failed,         ///< handed to update_point: a lane's Newton solve failed
+  by_point_failed,         ///< handed to update_point: a lane's Newton solve failed (too fine for the lanes)
+  lane_finer_levels,       ///< a lane's Newton solve failed: the point again, four times finer, in the lanes
   substeps,                ///< sub-steps begun in the lanes
   substep_apex,            ///< of them: the trial in tension (the apex at once)
   substep_elastic,         ///< of them: elastic (done at the first evaluation)

@@ -23,7 +23,7 @@ void Simsand::add_phase_transformation(Radial& r, Real s3) const {
   set_phase_transformation(r, lode_scaled_strength(tan_pt, s3), tan_pt);
 }
 
-bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const {
+bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d, bool with_cutting_plane) const {
   NewtonReturn r;
   Voigt6 sig_out;
   Real eps_d_out;
@@ -37,6 +37,7 @@ bool Simsand::substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) con
       const ReturnStep step = advance(r, m, r.iteration > 0, sig_out, eps_d_out);
       if (step == ReturnStep::done) break;
       if (step == ReturnStep::failed) {
+        if (!with_cutting_plane) return false;
         SIMSAND_COUNT(cutting_plane_calls);
         const bool ok = substep_cutting_plane(sig, deps, e, eps_d);
         if (!ok) SIMSAND_COUNT(cutting_plane_failures);
@@ -56,18 +57,29 @@ void Simsand::update_point(Voigt6& stress, const Voigt6& strain_increment, State
 
 Simsand::UpdatePath Simsand::update_point_traced(Voigt6& stress, const Voigt6& strain_increment,
                                                  State& state) const {
+  return update_point_from(0, stress, strain_increment, state);
+}
+
+// A failed Newton return is taken again at four times finer sub-steps, the same backward Euler
+// on smaller increments; only at the finest level does the cutting plane try, and after it the
+// projection. (In a collapse at cfl 0.8 every cutting plane tried on a failed Newton return at
+// the increment's own sub-steps failed as well, and the four times finer sub-steps converged.)
+Simsand::UpdatePath Simsand::update_point_from(int first_level, Voigt6& stress, const Voigt6& strain_increment,
+                                               State& state) const {
   SIMSAND_COUNT(point_updates);
   const Voigt6 sig0 = -stress;            // sigma' = -sigma: compression positive from here on
   const Voigt6 deps = -strain_increment;  // compression positive strain increment
   const Real largest = deps.cwiseAbs().maxCoeff();
   int n_sub = substep_count(largest);
-  for (int level = 0; level < 4; ++level, n_sub *= 4) {
+  for (int level = 0; level < first_level; ++level) n_sub *= 4;
+  for (int level = first_level; level < kSubstepLevels; ++level, n_sub *= 4) {
+    const bool finest = level == kSubstepLevels - 1;
     Voigt6 sig = sig0;
     Real e = state[0], eps_d = state[1];
     bool ok = true;
     if (level > 0) SIMSAND_COUNT(point_substep_levels);
-    for (int k = 0; k < n_sub && ok; ++k) ok = substep(sig, deps / n_sub, e, eps_d);
-    if (ok || level == 3) {
+    for (int k = 0; k < n_sub && ok; ++k) ok = substep(sig, deps / n_sub, e, eps_d, finest);
+    if (ok || finest) {
       if (!ok) {  // last resort: project radially onto the yield surface at fixed p'
         SIMSAND_COUNT(point_last_resort);
         const SimsandPoint r = evaluate(sig, e, eps_d);
@@ -83,7 +95,7 @@ Simsand::UpdatePath Simsand::update_point_traced(Voigt6& stress, const Voigt6& s
       return !ok ? UpdatePath::last_resort : level > 0 ? UpdatePath::sub_stepped : UpdatePath::direct;
     }
   }
-  return UpdatePath::last_resort;  // not reached: the last level returns
+  return UpdatePath::last_resort;  // not reached: the finest level returns
 }
 
 }  // namespace sphsand

@@ -111,8 +111,9 @@ class Simsand final : public ModelBase<Simsand> {
   State initial_state(const Voigt6& stress, Real density) const override;
   void update_point(Voigt6& stress, const Voigt6& strain_increment, State& state) const;
   /// Which integration update_point took: the increment's own sub-steps (direct), four or more
-  /// times finer sub-steps after a failed return (sub_stepped), or none converged at 64 times
-  /// finer and the stress was projected onto the yield surface at fixed p' (last_resort).
+  /// times finer sub-steps after a failed return (sub_stepped), or neither the Newton return nor
+  /// the cutting plane converged at 64 times finer and the stress was projected onto the yield
+  /// surface at fixed p' (last_resort).
   enum class UpdatePath { direct, sub_stepped, last_resort };
   /// update_point, telling the path (for the tests: every path has one that reaches it)
   UpdatePath update_point_traced(Voigt6& stress, const Voigt6& strain_increment, State& state) const;
@@ -188,8 +189,16 @@ class Simsand final : public ModelBase<Simsand> {
   /// needed). done: the stress and eps_d are in (sig_out, eps_d_out); failed: the cutting
   /// plane takes the sub-step.
   ReturnStep advance(NewtonReturn& r, Radial& m, bool with_pt, Voigt6& sig_out, Real& eps_d_out) const;
-  /// One sub-step; returns false when the return did not converge (the caller sub-steps).
-  bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d) const;
+  /// One sub-step; returns false when the return did not converge (the caller sub-steps
+  /// finer), (sig, e, eps_d) then untouched unless the cutting plane was asked to try too.
+  bool substep(Voigt6& sig, const Voigt6& deps, Real& e, Real& eps_d, bool with_cutting_plane) const;
+  /// The sub-step levels: the increment's own sub-steps, then 4, 16 and 64 times finer; only
+  /// the finest falls back to the cutting plane, and then to the radial projection.
+  static constexpr int kSubstepLevels = 4;
+  /// update_point from sub-step level `first_level` on (update_block hands a point over at
+  /// the level its lanes could not take).
+  UpdatePath update_point_from(int first_level, Voigt6& stress, const Voigt6& strain_increment,
+                               State& state) const;
   /// The sub-steps of an increment whose largest component (in absolute value) is `largest`:
   /// ceil(largest / max_substep_strain), at least one (update_point and update_block both
   /// count with it, so that the block's sub-steps are the point update's)
