@@ -23,4 +23,4 @@ properties:
   void_ratio_upper: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 2.9, default: 1.6, description: "the void ratio is kept at or below this (-)"}
   yield_tolerance: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 1.0e-3, default: 1.0e-9, description: "convergence of the return mapping: |f| below this times max(p', p_min) (-)"}
   max_substep_strain: {unit: "-", type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4, description: "a step's strain increment is split into sub-steps of at most this per component (-)"}
-  max_iterations: {unit: "count", type: integer, minimum: 1, maximum: 1000, default: 50, description: "iterations of the cutting-plane fallback return (the Newton return stops at 12 and hands over to it)"}
+  max_iterations: {unit: "count", type: integer, minimum: 1, maximum: 1000, default: 50, description: "iterations of the cutting-plane return, the fallback of a Newton return that fails at the finest sub-steps (64 times the increment's own; the Newton return stops at 12)"}

@@ -19,9 +19,11 @@
 // moves along the same path with the flow direction of each iterate; the Newton solve returns
 // to the backward-Euler point in 2-4 evaluations). A Newton iterate in tension (p' <= p_t)
 // sends the point to the apex, as the cutting plane does; a return that would cross the
-// hydrostatic axis or does not converge in 12 iterations is taken by the cutting plane refined
-// to backward Euler (simsand_cutting_plane.cpp). Automatic sub-stepping when an increment is too
-// large or a return fails. Low-pressure safeguards (docs/method.md): stiffness from
+// hydrostatic axis or does not converge in 12 iterations fails, and the increment is taken
+// again at four times finer sub-steps (up to 64 times the increment's own); at the finest the
+// cutting plane refined to backward Euler (simsand_cutting_plane.cpp) takes a failed sub-step,
+// and where that fails too the stress is projected onto the yield surface at fixed p'.
+// Sub-steps of at most max_substep_strain a component. Low-pressure safeguards (docs/method.md): stiffness from
 // max(p', p_min), tension cut-off to the apex p' = p_t, the yield test in the multiplied form
 // (no division by p'), the void ratio kept in [void_ratio_lower, void_ratio_upper].
 // State: [void_ratio, deviatoric_plastic_strain].
