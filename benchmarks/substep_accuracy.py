@@ -79,7 +79,8 @@ def main(argv=None) -> int:
             result, _ = models[b].update_many(stress, increment, state)
             errors[b] = (np.linalg.norm(result - reference, axis=1) / scale, np.all(result == 0, axis=1))
         print(f"\nt = {t:g} tc: {sub_stepped.sum()} of {len(largest)} points sub-stepped at {DEFAULT:g} "
-              f"(largest component {largest.max():.2g}); the reference at the apex for {at_apex[sub_stepped].mean():.0%} of them")
+              f"(largest component {largest.max():.2g}); the reference at the apex for "
+              f"{at_apex[sub_stepped].mean():.0%} of them")
         for b in BOUNDS:
             err, apex = errors[b][0][sub_stepped], errors[b][1][sub_stepped]
             print(f"  bound {b:<7g} error median {np.median(err):.1e}, 95 % {np.percentile(err, 95):.1e}, "
@@ -92,7 +93,8 @@ def main(argv=None) -> int:
         print(f"  sub-steps a point: {now.mean():.2f} at {DEFAULT:g}, at least {oracle.mean():.2f} for an oracle "
               f"within max(the default's error, {args.tolerance:g})")
         now_total, oracle_total, points = now_total + now.sum(), oracle_total + oracle.sum(), points + len(largest)
-    print(f"\nall times: {now_total / points:.2f} sub-steps a point at {DEFAULT:g}, an oracle {oracle_total / points:.2f}")
+    print(f"\nall times: {now_total / points:.2f} sub-steps a point at {DEFAULT:g}, "
+          f"an oracle {oracle_total / points:.2f}")
     return 0
 
 
