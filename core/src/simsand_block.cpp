@@ -38,9 +38,8 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
   }
   // a point's way through its sub-steps, by its row in the block: the sub-steps after the
   // current one, the sub-step's increment and the state at the current one's start
-  // (compression positive)
   // (compression positive), and the level of sub-steps (0: the increment's own, each next one
-  // four times finer) with its count
+  // kSubstepRefinement times finer) with its count
   struct SubSteps {
     int remaining;
     Voigt6 deps, sig;
@@ -148,7 +147,7 @@ void Simsand::update_block(std::ptrdiff_t n, Voigt6* stress, const Voigt6* strai
         }
         if (step == ReturnStep::failed) {  // again from the point's inputs, four times finer
           const SubSteps& ss = progress[k];
-          const int level = ss.level + 1, n_sub = 4 * ss.n_sub;
+          const int level = ss.level + 1, n_sub = kSubstepRefinement * ss.n_sub;
           if (level == kSubstepLevels - 1 || n_sub > kMaxLaneSubsteps) {
             SIMSAND_COUNT(by_point_failed);
             by_point_from[k] = level;

@@ -71,8 +71,8 @@ Simsand::UpdatePath Simsand::update_point_from(int first_level, Voigt6& stress, 
   const Voigt6 deps = -strain_increment;  // compression positive strain increment
   const Real largest = deps.cwiseAbs().maxCoeff();
   int n_sub = substep_count(largest);
-  for (int level = 0; level < first_level; ++level) n_sub *= 4;
-  for (int level = first_level; level < kSubstepLevels; ++level, n_sub *= 4) {
+  for (int level = 0; level < first_level; ++level) n_sub *= kSubstepRefinement;
+  for (int level = first_level; level < kSubstepLevels; ++level, n_sub *= kSubstepRefinement) {
     const bool finest = level == kSubstepLevels - 1;
     Voigt6 sig = sig0;
     Real e = state[0], eps_d = state[1];

@@ -23,9 +23,10 @@
 // again at four times finer sub-steps (up to 64 times the increment's own); at the finest the
 // cutting plane refined to backward Euler (simsand_cutting_plane.cpp) takes a failed sub-step,
 // and where that fails too the stress is projected onto the yield surface at fixed p'.
-// Sub-steps of at most max_substep_strain a component. Low-pressure safeguards (docs/method.md): stiffness from
-// max(p', p_min), tension cut-off to the apex p' = p_t, the yield test in the multiplied form
-// (no division by p'), the void ratio kept in [void_ratio_lower, void_ratio_upper].
+// Sub-steps of at most max_substep_strain a component. Low-pressure safeguards
+// (docs/method.md): stiffness from max(p', p_min), tension cut-off to the apex p' = p_t, the
+// yield test in the multiplied form (no division by p'), the void ratio kept in
+// [void_ratio_lower, void_ratio_upper].
 // State: [void_ratio, deviatoric_plastic_strain].
 #pragma once
 
@@ -197,6 +198,9 @@ class Simsand final : public ModelBase<Simsand> {
   /// The sub-step levels: the increment's own sub-steps, then 4, 16 and 64 times finer; only
   /// the finest falls back to the cutting plane, and then to the radial projection.
   static constexpr int kSubstepLevels = 4;
+  /// How much finer each level's sub-steps are than the last (update_point and update_block both
+  /// refine with it, so that the block's levels are the point update's).
+  static constexpr int kSubstepRefinement = 4;
   /// update_point from sub-step level `first_level` on (update_block hands a point over at
   /// the level its lanes could not take).
   UpdatePath update_point_from(int first_level, Voigt6& stress, const Voigt6& strain_increment,
