@@ -32,7 +32,8 @@ def column_scene(model: str, n_target: int) -> dict:
     """The 2D column template (a = 2, di = 0.1 m: back wall, rough base, gate removed at t = 0,
     K0 geostatic stresses) with about n_target particles; SIMSAND at e0 = 0.95 or the
     Drucker-Prager aluminium bars of Bui et al. (2008)."""
-    dx = float(np.sqrt(0.1 * 0.2 / n_target))
+    # a spacing that divides the column's width and height (the template fills whole rows)
+    dx = 0.1 / max(1, round(float(np.sqrt(n_target / 2.0))))
     material = ({"model": "drucker_prager", "set": "bui2008_aluminium"} if model == "drucker_prager"
                 else {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": 0.95}})
     return {"scene": "column", "spacing": dx, "material": material, "column": {"aspect_ratio": 2.0}}
