@@ -149,7 +149,7 @@ def render() -> str:
     lines += ["", "### material", "", material.get("description", "The constitutive model and its parameters: "
                                                   "`set` gives a named set, `parameters` override its entries."), ""]
     lines += _table(rows)
-    for model in ("linear_elastic", "drucker_prager", "simsand"):
+    for model in schema["$defs"]["material"]["properties"]["model"]["enum"]:  # every schemas/models/ entry
         rows = []
         _rows(schema, schema["$defs"][model], "material.parameters.", {}, rows)
         lines += ["", f"### material.parameters of `{model}`", ""] + _table(rows)

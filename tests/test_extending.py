@@ -2,9 +2,8 @@
 output variable is one entry of sphsand.outputs and its probe, a scene template one module with
 its registry entry and its schema block, a study axis a dotted key. Each is added here for the
 test alone (monkeypatched, undone afterwards) and touches nothing else; if a recipe needs one
-more file, the test fails. (A model and a wall condition are C++: their recipes are held by the
-tests that compare the engine's registries with the schema, tests/test_models.py and
-tests/test_config_errors.py.)"""
+more file, the test fails. (A model and a wall condition are C++: tests/test_extending_engine.py
+follows their recipes in a copy of the tree that it builds, under `make test-slow`.)"""
 
 import copy
 import types
