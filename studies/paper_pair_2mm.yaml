@@ -1,8 +1,9 @@
 # The paper's grid (Yin et al. 2018, Table 3 and Figs. 11-14) at its own 2 mm spacing with two
 # round-off members a column (the storage order seeded): the check that the density orders judged
 # at 3.125 mm with four members (paper_ensemble.yaml) hold at the paper's spacing. Two members give
-# a standard error from one difference, so a pair is judged resolved only where its means differ
-# by far more than at 3.125 mm; the report says which (holds / reversed / not resolved).
+# each mean a standard error from one difference, itself uncertain (one degree of freedom), so the
+# report's rule (a difference beyond twice the combined standard error) decides more readily
+# here than with four: read these verdicts as a check of the 3.125 mm ones, not in their place.
 # Long: twice the single 2 mm grid, which took 5.0 core-hours on a 2-core AMD EPYC VM
 # (docs/performance.md); `sphsand status` estimates about 17 for the two members, so some 10-17
 # core-hours, 5-9 h on two cores, most of it a = 7 and 9.

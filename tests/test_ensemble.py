@@ -181,3 +181,35 @@ def test_the_convergence_and_toe_analyses_read_an_ensembles_records(ensemble):
     assert s["rows"][-1]["n"] == 2 and s["rows"][-1]["mean"] == pytest.approx(np.mean([m["q99"] for m in got]))
     toe = diagnose(runs[0], 0.015)
     assert 0.0 <= toe["toe_share"] <= 1.0 and toe["all_n"] == runs[0].sizes["particle"]
+
+
+def test_the_ensemble_grid_tables_judge_each_pair_of_e0(ensemble):
+    """analysis.ensemble_grid: the table's cell is the members' mean ± standard error (members),
+    and a pair of e0 is judged by twice the combined standard error: a second e0 whose runout
+    members lie far above the first's holds the paper's order (runout rises with e0), one whose
+    heights lie far above reverses it (height falls with e0), one within the spread is not
+    resolved."""
+    import sys
+
+    sys.path.insert(0, str(ROOT))
+    from analysis.ensemble_grid import grid_tables
+    from sphsand.study.ensemble import add_statistics
+
+    _, ds, _ = ensemble
+    runout, height = ds.runout_final.values[0, 0], ds.height_final.values[0, 0]
+    spread = abs(runout[1] - runout[0]) + 1e-3
+    shifted = []
+    for k, (dr, dh) in enumerate(((0.0, 0.0), (100 * spread, 100.0), (100 * spread, 100.0))):
+        part = ds.copy(deep=True).assign_coords(e0=[0.75 + 0.1 * k])
+        part["runout_final"] = part.runout_final + dr
+        part["height_final"] = part.height_final + dh
+        shifted.append(part)
+    grid = xr.concat(shifted, dim="e0", data_vars="all")
+    for name in ("runout_final", "height_final"):
+        grid = add_statistics(grid, name)
+    lines = grid_tables(grid)
+    rows = [line for line in lines if line.startswith("| 1 |")]
+    assert len(rows) == 2  # the runout's table, then the height's
+    se = abs(runout[1] - runout[0]) / 2  # two members: std / sqrt(2)
+    assert f"{runout.mean():.3f} ± {se:.3f} (2)" in rows[0]
+    assert rows[0].endswith("| holds | not resolved |") and rows[1].endswith("| reversed | not resolved |")

@@ -149,7 +149,7 @@ def _standard_error(p: xr.Dataset, name: str) -> float:
 SIGNIFICANCE = 2.0
 
 
-def _pair_verdicts(values: np.ndarray, errors: np.ndarray, increasing: bool) -> list[str]:
+def pair_verdicts(values: np.ndarray, errors: np.ndarray, increasing: bool) -> list[str]:
     """Per neighbouring pair of a slice: 'holds' or 'reversed' where the difference of the two
     means exceeds SIGNIFICANCE times their combined standard error, else 'not resolved'."""
     out = []
@@ -185,7 +185,7 @@ def _ordered(values: np.ndarray, increasing: bool) -> bool:
 
 def _orders(m: pd.DataFrame, by: str, along: str, what: str, increasing: bool, where) -> tuple[int, int, str, list]:
     """How many slices (fixed `by`, over `along`) order `what` as claimed; the slices that do not;
-    the verdict of each neighbouring pair by the ensemble's standard errors (_pair_verdicts)."""
+    the verdict of each neighbouring pair by the ensemble's standard errors (pair_verdicts)."""
     met, total, misses, verdicts = 0, 0, [], []
     se = f"{what}_se"
     for key, s in m[where(m[by])].groupby(by):
@@ -198,7 +198,7 @@ def _orders(m: pd.DataFrame, by: str, along: str, what: str, increasing: bool, w
         else:
             misses.append(f"{by} = {key:g}: " + " / ".join(f"{v:.3f}" for v in s[what].values))
         errors = s[se].values if se in s else np.full(len(s), np.nan)
-        verdicts += _pair_verdicts(s[what].values, errors, increasing)
+        verdicts += pair_verdicts(s[what].values, errors, increasing)
     return met, total, "; ".join(misses), verdicts
 
 
