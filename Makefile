@@ -10,25 +10,19 @@ SOURCES := pyproject.toml CMakeLists.txt $(shell find core bindings -type f -not
 
 install: $(VENV)/.installed
 
-# (a venv that holds make dev's editable install is left as it is: it rebuilds itself on import)
 $(VENV)/.installed: $(SOURCES)
-	if [ -f $(VENV)/.editable ]; then \
-	  echo "$(VENV): the editable install of make dev, rebuilt on import (rm $(VENV)/.editable to reinstall)"; \
-	else \
-	  { test -x $(PY) || $(PYTHON) -m venv $(VENV); } && \
-	  $(PY) -m pip install -q --upgrade pip && \
-	  $(PY) -m pip install -q ".[test,workflow,vtk]"; \
-	fi
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q ".[test,workflow,vtk]"
 	touch $@
 
-# developer install: editable, rebuilt on import after a C++ edit; make test and the other
-# targets then use it instead of reinstalling the package over it
+# developer install: editable, rebuilt on import after a C++ edit
 dev:
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q scikit-build-core pybind11 cmeel-eigen ninja wheel
 	$(PY) -m pip install -q --no-build-isolation -Ceditable.rebuild=true -Cbuild-dir=build/dev \
 	  -Ccmake.define.CMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF -e ".[test,workflow,vtk]"
-	touch $(VENV)/.editable $(VENV)/.installed
+	touch $(VENV)/.installed
 
 test: install
 	$(PY) -m pytest -q
