@@ -23,7 +23,7 @@ import numpy as np
 import xarray as xr
 
 from sphsand.paper.claims import claims, column_measures, pair_verdicts
-from sphsand.paper.lube import lube_height, lube_runout
+from sphsand.paper.deviation import deviation_table
 from sphsand.study import combine, finest, load_study
 
 #: the claims on the density: the paper's order along e0 (runout rises with e0, height falls)
@@ -70,13 +70,14 @@ def grid_tables(ds: xr.Dataset) -> list[str]:
 
 
 def lube_table(ds: xr.Dataset) -> list[str]:
-    """Per a, the means over e0 of the members' means against Lube's laws."""
-    m = column_measures(ds)
+    """Per a, the mean over e0 of the study's deviation table (sphsand.paper.deviation: the
+    members' means against Lube's laws)."""
+    d = deviation_table(ds)
     lines = ["", "**Against Lube et al. (2005)**, per a the mean over e0 (the e0 range in brackets):", "",
              "| a | runout | Lube | deviation | height | Lube | deviation |", "|---|---|---|---|---|---|---|"]
-    for a, s in m.groupby("aspect_ratio"):
-        r, h = s.runout_final, s.height_final
-        lr, lh = lube_runout(float(a)), lube_height(float(a))
+    for a, s in d.groupby("aspect_ratio"):
+        r, h = s.runout, s.height
+        lr, lh = float(s.runout_lube.iloc[0]), float(s.height_lube.iloc[0])
         lines.append(f"| {a:g} | {r.mean():.3f} ({r.min():.3f}-{r.max():.3f}) | {lr:.3f} | {r.mean() / lr - 1:+.1%} "
                      f"| {h.mean():.3f} ({h.min():.3f}-{h.max():.3f}) | {lh:.3f} | {h.mean() / lh - 1:+.1%} |")
     return lines
