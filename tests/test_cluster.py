@@ -102,7 +102,10 @@ def test_a_job_killed_at_its_time_limit_resumes_to_the_same_bits(slurm, tmp_path
     the limit makes the job write a checkpoint; Snakemake reports the job failed with its log and
     finishes the other point (--keep-going, the profile's); status shows the killed point
     checkpointed; the same command again resumes it (as often as the limit needs on this machine,
-    each killed piece moving the checkpoint on), and its record is the uninterrupted run's."""
+    each killed piece moving the checkpoint on), and its record is the uninterrupted run's. A
+    piece that finishes as the limit falls is timed out all the same and Snakemake deletes its
+    record; the job has left its finished state in the checkpoint, and the next piece rebuilds
+    the record from it."""
     scene = {**COLUMN, "spacing": 0.01}
     study = study_file(tmp_path, "slurm_limit", scene=scene, grid={"aspect_ratio": [0.5, 9.0], "e0": [0.95]},
                        threads=1, runtime=1)

@@ -117,6 +117,28 @@ def test_uninterrupted_run_with_checkpoints_matches_one_without(reference, tmp_p
     assert_same_bits(ref, record.build(out))
 
 
+
+def test_a_finished_runs_checkpoint_rebuilds_its_lost_record_without_a_step(reference, tmp_path, monkeypatch):
+    """A workflow job keeps its checkpoint, holding the finished state, after writing the record:
+    a scheduler discards the record of a job that ends at its time limit (it counts as failed),
+    and the job run again then rebuilds the same record from the checkpoint without a step
+    (before, the checkpoint was gone with the record and the point ran again from its start)."""
+    _, ref = reference
+    ck, out = tmp_path / "ck.npz", tmp_path / "run.nc"
+    first, _ = runner.run_and_record(resolve(SCENE), out, threads=1, checkpoint=ck, keep_checkpoint=True)
+    finished = checkpoint_mod.peek(ck)
+    assert finished["steps"] == first.sim.steps and finished["time"] == first.sim.time
+    out.unlink()  # what the scheduler does to a job that ended at its limit
+
+    def no_step(*args, **kwargs):
+        raise AssertionError("the finished run took a step again")
+
+    monkeypatch.setattr(Simulation, "advance", no_step)
+    again, _ = runner.run_and_record(resolve(SCENE), out, threads=1, checkpoint=ck)
+    assert again.resumed and again.stop_reason == first.stop_reason == "t_end"
+    assert_same_bits(ref, io.open_record(out))
+    assert not ck.exists()  # without keep_checkpoint (sphsand run) the checkpoint goes with the record written
+
 def test_engine_identity_is_a_hash_of_the_engine_sources_and_build_options():
     """The identity that keys checkpoints and workflow jobs is recomputed here from the engine's
     sources (cmake/engine_identity.cmake): it does not depend on the git revision, so a commit

@@ -63,6 +63,8 @@ def test_tiny_study_end_to_end(tiny_result):
               "figures/fig13_14_time_series.png", "figures/fig12_final_deposits.png", "figures/fig10_plastic_strain.png"):
         assert (tiny_result / f).stat().st_size > 0, f
     assert len(list((tiny_result / "benchmarks").glob("*.tsv"))) == 4
+    # the jobs kept their finished checkpoints until combine took the records, which removed them
+    assert (tiny_result / "checkpoints").is_dir() and not list((tiny_result / "checkpoints").iterdir())
     html = (tiny_result / "report.html").read_text()
     assert "fig11_final_runout_height.png" in html and "paper_claims.csv" in html
     # a report with categories and subcategories, and a landing page that states the study

@@ -129,8 +129,10 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
     With `checkpoint` (a path), the release stage is checkpointed every `checkpoint_interval`
     seconds of wall time (default: the scene's run.checkpoint_interval) at output times, and
     on SIGTERM (see :func:`terminate_on_sigterm`) at the current step; a matching checkpoint
-    found at start is resumed from, giving the same bits as an uninterrupted run. The
-    checkpoint is left in place: the caller removes it once the record is written."""
+    found at start is resumed from, giving the same bits as an uninterrupted run. A run that
+    stops (at rest, t_end or max_steps) writes its finished state to the checkpoint, so that
+    the same call again builds the same outcome without a step. The checkpoint is left in
+    place: the caller removes it once the record is safe."""
     start = wallclock.perf_counter()
     scene = scene if isinstance(scene, ResolvedScene) else resolve(scene)
     try:
@@ -199,9 +201,9 @@ def run(scene, progress=None, threads: int | None = None, checkpoint=None,
                     progress.sample({"t": sim.time, **values})
                 state.stopped, state.quiet_since = stop_rule(state, {"time": sim.time, "steps": sim.steps, **values},
                                                              run_cfg)
-                if (state.stopped is None and checkpoint and interval > 0
-                        and wallclock.perf_counter() - last_checkpoint >= interval):
-                    save_checkpoint()
+                if checkpoint and (state.stopped is not None or (
+                        interval > 0 and wallclock.perf_counter() - last_checkpoint >= interval)):
+                    save_checkpoint()  # and the finished state, from which a lost record is rebuilt
                     last_checkpoint = wallclock.perf_counter()
         stop_reason = state.stopped
     except Terminated:
@@ -231,10 +233,13 @@ def particles_folder(out) -> Path:
 
 
 def run_and_record(scene, out=None, progress=None, threads: int | None = None, checkpoint=None,
-                   checkpoint_interval: float | None = None, decorate=None):
+                   checkpoint_interval: float | None = None, decorate=None, keep_checkpoint: bool = False):
     """The one sequence from a scene to its record: run (resuming from a matching `checkpoint`),
     build the record, let `decorate(ds)` return it with what the caller adds (a study's grid
-    coordinates), write it atomically to `out` when given, then remove the checkpoint.
+    coordinates), write it atomically to `out` when given, then remove the checkpoint, unless
+    `keep_checkpoint`: a workflow job keeps it (holding the finished state) because its
+    scheduler may still discard the record (a job that ends at its time limit counts as failed
+    and loses its outputs); the workflow removes it once it has taken the record.
     Returns (outcome, record). A guard's failure is in the record; nothing else is written
     when the run raises (a terminated run keeps its checkpoint)."""
     from . import io, record
@@ -257,7 +262,7 @@ def run_and_record(scene, out=None, progress=None, threads: int | None = None, c
             from .plotting import export_vtk
 
             export_vtk(ds, particles_folder(out), stem=Path(out).stem)
-    if checkpoint is not None:
+    if checkpoint is not None and not keep_checkpoint:
         io.remove_with_temporaries(checkpoint)  # with a temporary file a SIGKILL cut short
     return outcome, ds
 

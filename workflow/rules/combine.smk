@@ -1,8 +1,11 @@
 # All grid points into results/<study>/collapse.nc (aspect_ratio, e0, t = t/tc), with the
 # per-run metadata and the Lube et al. (2005) predictions; failed points are listed, not dropped.
+# The points' checkpoints (their finished states, kept by the jobs) go once the records are taken.
 rule combine:
     input:
         RUNS,
+    params:
+        results=RESULTS,
     output:
         report(f"{RESULTS}/collapse.nc", category="Data", subcategory="The grid", caption="../report/collapse.rst"),
         landing=f"{RESULTS}/landing.rst",

@@ -19,7 +19,10 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
               checkpoint: str | Path | None = None, variant: str | None = None) -> xr.Dataset:
     """Runs one grid point; the record is written atomically and marked failed on a guard.
     With `checkpoint`, the run is checkpointed (and resumed from a matching checkpoint); the
-    checkpoint is removed once the record is written."""
+    checkpoint, holding the finished state, stays after the record is written: a scheduler may
+    still discard the record of a job that ended at its time limit, and the job run again then
+    rebuilds it from the checkpoint without a step. The workflow's `combine` removes the
+    checkpoints of the records it takes (:func:`remove_checkpoints`)."""
     scene = resolve(grid_scene(study, a, e0, variant))
     label = f"a = {a:g}, e0 = {e0:g}" + (f", {variant}" if variant else "")
 
@@ -32,7 +35,15 @@ def run_point(study: dict, a: float, e0: float, out: str | Path, threads: int | 
         return accuracy.attach(ds, scene)
 
     return runner.run_and_record(scene, out, progress=runner.log_progress(60.0, label, scene),
-                                 threads=threads or study["threads"], checkpoint=checkpoint, decorate=on_the_grid)[1]
+                                 threads=threads or study["threads"], checkpoint=checkpoint, decorate=on_the_grid,
+                                 keep_checkpoint=True)[1]
+
+
+def remove_checkpoints(results: str | Path, records) -> None:
+    """Removes the checkpoints of the grid points whose `records` (paths under `results`/runs)
+    the workflow has taken: from then on a record is the point's result."""
+    for path in records:
+        io.remove_with_temporaries(point_paths(results, Path(path).stem)["checkpoint"])
 
 
 def point_record(ds: xr.Dataset) -> xr.Dataset:
