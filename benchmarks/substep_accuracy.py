@@ -53,13 +53,18 @@ def samples(a: float, dx: float, cfl: float, e0: float, times: list[float]):
     return out
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_sample_arguments(ap: argparse.ArgumentParser, spacing: float) -> None:
+    """The options of samples(): the column, its cfl and e0, and the times (also substep_rules.py)."""
     ap.add_argument("--aspect-ratio", type=float, default=1.5)
-    ap.add_argument("--spacing", type=float, default=0.005)
+    ap.add_argument("--spacing", type=float, default=spacing)
     ap.add_argument("--cfl", type=float, default=0.8)
     ap.add_argument("--e0", type=float, default=0.95)
     ap.add_argument("--times", type=float, nargs="+", default=[0.3, 0.6, 1.0, 1.5], help="in t / tc")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_sample_arguments(ap, spacing=0.005)
     ap.add_argument("--tolerance", type=float, default=1e-3)
     args = ap.parse_args(argv)
     _core.set_num_threads(1)

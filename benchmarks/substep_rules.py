@@ -33,9 +33,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from substep_accuracy import FLOOR, samples  # noqa: E402
+from substep_accuracy import FLOOR, add_sample_arguments, samples  # noqa: E402
 
 from sphsand import _core, element  # noqa: E402
+from sphsand._core import testing  # noqa: E402
 
 REFERENCE = 1e-6
 ONE_SOLVE = 1e-1  # the schema's largest bound: one sub-step at these increments
@@ -55,15 +56,12 @@ def relative_error(result, reference):
     return np.linalg.norm(result - reference, axis=1) / np.maximum(np.linalg.norm(reference[:, :3], axis=1), FLOOR)
 
 
-def bulk_modulus(stress, state, parameters):
-    """SIMSAND's K at the start of the increment (Pa; the model's law, p' floored at 1 Pa)."""
-    p = np.maximum(-stress[:, :3].mean(axis=1), 1.0)
-    e, p_at = state[:, 0], parameters["atmospheric_pressure"]
-    return (parameters["bulk_modulus_ref"] * p_at * (2.97 - e) ** 2 / (1 + e)
-            * (p / p_at) ** parameters["elastic_exponent"])
+def bulk_modulus(model, stress, state):
+    """SIMSAND's K at the start of each point's increment (Pa), as the model evaluates it."""
+    return np.array([testing.simsand_evaluate(model, -s, st[0], st[1])["bulk"] for s, st in zip(stress, state)])
 
 
-def rules(stress, increment, state, models, parameters, tolerances):
+def rules(stress, increment, state, models, tolerances):
     """(name, solves of each point, result of each point) of every rule."""
     largest = np.abs(increment).max(axis=1)
     level = np.maximum(np.linalg.norm(stress[:, :3], axis=1), FLOOR)
@@ -71,7 +69,7 @@ def rules(stress, increment, state, models, parameters, tolerances):
     for bound in FIXED:
         result, _ = models[bound].update_many(stress, increment, state)
         out.append((f"fixed strain bound {bound:g}", np.maximum(1, np.ceil(largest / bound)), result))
-    bulk = bulk_modulus(stress, state, parameters)
+    bulk = bulk_modulus(models[ONE_SOLVE], stress, state)
     for tol in tolerances:
         n = np.maximum(1, np.ceil(2 * bulk * largest / (tol * level)))
         out.append((f"a priori 2K|deps|/|sigma| {tol:g}", n,
@@ -92,16 +90,10 @@ def line(name, solves, error):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--aspect-ratio", type=float, default=1.5)
-    ap.add_argument("--spacing", type=float, default=0.0025)
-    ap.add_argument("--cfl", type=float, default=0.8)
-    ap.add_argument("--e0", type=float, default=0.95)
-    ap.add_argument("--times", type=float, nargs="+", default=[0.3, 0.6, 1.0, 1.5], help="in t / tc")
+    add_sample_arguments(ap, spacing=0.0025)
     ap.add_argument("--tolerances", type=float, nargs="+", default=[0.1, 0.2, 0.4])
     args = ap.parse_args(argv)
     _core.set_num_threads(1)
-    block = {"model": "simsand", "set": "toyoura", "parameters": {"initial_void_ratio": args.e0}}
-    parameters = element.resolve_material(element.fill_defaults({"material": block})).parameters
     models = {b: element.model("toyoura", e0=args.e0, parameters={"max_substep_strain": b})
               for b in (REFERENCE, ONE_SOLVE, *FIXED)}
     header = "| rule | solves a point | error, median | 90 % | 99 % | largest |\n|---|---|---|---|---|---|"
@@ -111,7 +103,7 @@ def main(argv=None) -> int:
     for t, stress, state, increment in samples(args.aspect_ratio, args.spacing, args.cfl, args.e0, args.times):
         reference, _ = models[REFERENCE].update_many(stress, increment, state)
         print(f"\nt = {t:g} tc, {len(increment)} points\n\n{header}")
-        for name, solves, result in rules(stress, increment, state, models, parameters, args.tolerances):
+        for name, solves, result in rules(stress, increment, state, models, args.tolerances):
             error = relative_error(result, reference)
             print(line(name, solves.mean(), error))
             pooled.setdefault(name, ([], []))

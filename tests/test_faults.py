@@ -117,7 +117,6 @@ def test_uninterrupted_run_with_checkpoints_matches_one_without(reference, tmp_p
     assert_same_bits(ref, record.build(out))
 
 
-
 def test_a_finished_runs_checkpoint_rebuilds_its_lost_record_without_a_step(reference, tmp_path, monkeypatch):
     """A workflow job keeps its checkpoint, holding the finished state, after writing the record:
     a scheduler discards the record of a job that ends at its time limit (it counts as failed),
@@ -138,6 +137,7 @@ def test_a_finished_runs_checkpoint_rebuilds_its_lost_record_without_a_step(refe
     assert again.resumed and again.stop_reason == first.stop_reason == "t_end"
     assert_same_bits(ref, io.open_record(out))
     assert not ck.exists()  # without keep_checkpoint (sphsand run) the checkpoint goes with the record written
+
 
 def test_engine_identity_is_a_hash_of_the_engine_sources_and_build_options():
     """The identity that keys checkpoints and workflow jobs is recomputed here from the engine's

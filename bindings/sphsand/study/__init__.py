@@ -22,5 +22,5 @@ __all__ = ["COMBINED_SERIES", "GRID_AXES", "GRID_DIMS", "combine", "dotted_axes"
            "estimated_core_seconds", "estimated_wall_seconds", "failed_points", "failures", "figure_points",
            "finest", "grid_points", "grid_scene", "job_priorities", "ladder", "ladder_variant", "load_study",
            "member_variant", "members", "point_label", "point_paths", "point_record", "record_point",
-           "reference_variant", "remove_checkpoints", "run_point", "runtime_minutes", "set_dotted", "spacing_variants", "study_schema",
-           "variant_names"]
+           "reference_variant", "remove_checkpoints", "run_point", "runtime_minutes", "set_dotted",
+           "spacing_variants", "study_schema", "variant_names"]
