@@ -24,39 +24,49 @@ import re
 import numpy as np
 import xarray as xr
 
+from sphsand.materials import model_defaults
 from sphsand.paper.claims import pair_verdicts
 
 NAME = re.compile(r"dx(?P<dx>[0-9.]+)_b(?P<bound>[0-9.e-]+)(?:_a[0-9.]+)?_m(?P<member>\d+)$")
-DEFAULT_BOUND = 1e-4
+DEFAULT_BOUND = float(model_defaults("simsand")["max_substep_strain"])
 
 
-def samples(path: str, default_bound: float | None = None) -> dict:
+def _append(out: dict, key: tuple, point: xr.Dataset) -> None:
+    """A member's final runout, height and run time under `key`, if it came to rest."""
+    if bool(point["failed"]) or str(point["stop_reason"].values) != "rest":
+        return
+    cell = out.setdefault(key, {"runout": [], "height": [], "wall": []})
+    cell["runout"].append(float(point["runout_final"]))
+    cell["height"].append(float(point["height_final"]))
+    cell["wall"].append(float(point["wall_time"]))
+
+
+def samples(path: str) -> dict:
     """{(a, spacing in mm, bound, e0): {"runout": [...], "height": [...], "wall": [...]}} of the
-    members at rest. A study with variants named as studies/substep_bound.yaml's, or (with
-    `default_bound`) an ensemble study run at that bound."""
+    members at rest of a study whose variants are named as studies/substep_bound.yaml's."""
     ds = xr.open_dataset(path)
     out: dict = {}
+    for v in ds.variant.values:
+        match = NAME.match(str(v))
+        if not match:
+            continue
+        for a in ds.aspect_ratio.values:
+            for e0 in ds.e0.values:
+                point = ds.sel(aspect_ratio=a, e0=e0, variant=v)
+                if np.isfinite(float(point["runout_final"])):  # NaN: a point the variant does not run
+                    _append(out, (float(a), float(match["dx"]), float(match["bound"]), float(e0)), point)
+    return out
 
-    def add(key, point):
-        if bool(point["failed"]) or str(point["stop_reason"].values) != "rest":
-            return
-        cell = out.setdefault(key, {"runout": [], "height": [], "wall": []})
-        cell["runout"].append(float(point["runout_final"]))
-        cell["height"].append(float(point["height_final"]))
-        cell["wall"].append(float(point["wall_time"]))
 
+def ensemble_samples(path: str) -> dict:
+    """The same of an ensemble study (a member dimension) run at the default bound."""
+    ds = xr.open_dataset(path)
+    out: dict = {}
     for a in ds.aspect_ratio.values:
         for e0 in ds.e0.values:
-            if default_bound is not None:  # an ensemble study: the member dimension
-                for m in ds.member.values:
-                    point = ds.sel(aspect_ratio=a, e0=e0, member=m)
-                    add((float(a), round(float(point["spacing"]) * 1000, 3), default_bound, float(e0)), point)
-                continue
-            for v in ds.variant.values:
-                match = NAME.match(str(v))
-                point = ds.sel(aspect_ratio=a, e0=e0, variant=v)
-                if match and np.isfinite(float(point["runout_final"])):
-                    add((float(a), float(match["dx"]), float(match["bound"]), float(e0)), point)
+            for m in ds.member.values:
+                point = ds.sel(aspect_ratio=a, e0=e0, member=m)
+                _append(out, (float(a), round(float(point["spacing"]) * 1000, 3), DEFAULT_BOUND, float(e0)), point)
     return out
 
 
@@ -160,7 +170,7 @@ def main(argv=None) -> int:
     data = samples(args.collapse)
     if args.control:
         points = {(k[0], k[1], k[3]) for k in data}
-        control = samples(args.control, default_bound=DEFAULT_BOUND)
+        control = ensemble_samples(args.control)
         for key, c in control.items():
             if (key[0], key[1], key[3]) in points and key not in data:
                 data[key] = c
