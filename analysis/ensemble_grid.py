@@ -6,11 +6,14 @@ reversed / not resolved, a difference beyond twice the combined standard error);
 against Lube et al. (2005); and the claims' rows.
 
     python -m analysis.ensemble_grid results/paper_ensemble/collapse.nc
+    python -m analysis.ensemble_grid results/paper_pair_2mm_low/collapse.nc results/paper_pair_2mm_a7/collapse.nc
     python -m analysis.ensemble_grid --study studies/paper_ensemble.yaml --results DIR
 
-With --study the records under DIR/runs are combined first, in memory (a study still running:
-its missing members are left out of the statistics and the tables count the members used).
-Markdown on standard output.
+Several collapse.nc are the parts of one grid split by aspect ratio (the same e0, spacing and
+members; each a in one part only), joined along a before the tables: the claims across a
+(the runout and height growing with a) then see the whole grid. With --study the records under
+DIR/runs are combined first, in memory (a study still running: its missing members are left out
+of the statistics and the tables count the members used). Markdown on standard output.
 """
 
 from __future__ import annotations
@@ -36,6 +39,25 @@ def combined_from_records(study_file: Path, results: Path) -> xr.Dataset:
     paths = sorted((results / "runs").glob("*.nc"))
     with tempfile.TemporaryDirectory() as tmp:
         return combine(paths, Path(tmp) / "collapse.nc", study).load()
+
+
+def joined_parts(datasets: list[xr.Dataset], names: list[str]) -> xr.Dataset:
+    """One grid from parts split by aspect ratio. Refused: an a in two parts, or parts whose
+    other axes (e0, members, spacing, the t/tc axis) differ, which the join would fill with NaN."""
+    seen: dict[float, str] = {}
+    for ds, name in zip(datasets, names):
+        for a in ds.aspect_ratio.values:
+            if float(a) in seen:
+                raise ValueError(f"aspect ratio {float(a):g} is in both {seen[float(a)]} and {name}: "
+                                 "parts of a grid must not share an a")
+            seen[float(a)] = name
+    try:
+        joined = xr.concat(datasets, dim="aspect_ratio", data_vars="minimal", coords="minimal",
+                           compat="override", join="exact", combine_attrs="drop_conflicts")
+    except ValueError as err:
+        raise ValueError(f"the parts {', '.join(names)} do not share their other axes "
+                         f"(e0, member, spacing, t): {err}") from None
+    return joined.sortby("aspect_ratio")
 
 
 def _cell(mean: float, se: float, used: int) -> str:
@@ -94,14 +116,19 @@ def claims_table(ds: xr.Dataset) -> list[str]:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("collapse", nargs="?", type=Path, help="a study's collapse.nc")
+    ap.add_argument("collapse", nargs="*", type=Path,
+                    help="a study's collapse.nc, or the collapse.nc of the parts of a grid split by a")
     ap.add_argument("--study", type=Path, help="the study file, to combine the records found so far")
     ap.add_argument("--results", type=Path, help="with --study: the study's results folder")
     args = ap.parse_args(argv)
     if args.study:
         ds = combined_from_records(args.study, args.results or Path("results") / load_study(args.study)["name"])
     elif args.collapse:
-        ds = xr.open_dataset(args.collapse).load()
+        parts = [xr.open_dataset(path).load() for path in args.collapse]
+        try:
+            ds = parts[0] if len(parts) == 1 else joined_parts(parts, [str(p) for p in args.collapse])
+        except ValueError as err:
+            ap.error(str(err))
     else:
         ap.error("give a collapse.nc or --study")
     print("\n".join(grid_tables(ds) + lube_table(ds) + claims_table(ds)).lstrip("\n"))

@@ -213,3 +213,36 @@ def test_the_ensemble_grid_tables_judge_each_pair_of_e0(ensemble):
     se = abs(runout[1] - runout[0]) / 2  # two members: std / sqrt(2)
     assert f"{runout.mean():.3f} ± {se:.3f} (2)" in rows[0]
     assert rows[0].endswith("| holds | not resolved |") and rows[1].endswith("| reversed | not resolved |")
+
+
+def test_parts_of_a_grid_split_by_aspect_ratio_join_into_one(ensemble):
+    """analysis.ensemble_grid joins the collapse.nc of a grid split by a (the 2 mm paper grid
+    runs in three parts): the parts' values land at their own a, in order whatever order the
+    parts come in, the axes without a are kept, and the claims across a see every a. An a in two
+    parts, or parts with other e0, are refused by name instead of joined with NaN."""
+    import sys
+
+    sys.path.insert(0, str(ROOT))
+    from analysis.ensemble_grid import claims_table, grid_tables, joined_parts
+
+    _, ds, _ = ensemble
+    low = ds.load()
+    high = ds.copy(deep=True).assign_coords(aspect_ratio=[2.0])
+    for name in ("runout_final", "runout_final_mean", "height_final", "height_final_mean"):
+        high[name] = high[name] * 2.0
+    joined = joined_parts([high, low], ["high.nc", "low.nc"])
+    assert list(joined.aspect_ratio.values) == [1.0, 2.0]
+    np.testing.assert_array_equal(joined.runout_final.sel(aspect_ratio=1.0).values,
+                                  low.runout_final.sel(aspect_ratio=1.0).values)
+    np.testing.assert_array_equal(joined.runout_final.sel(aspect_ratio=2.0).values,
+                                  2.0 * low.runout_final.sel(aspect_ratio=1.0).values)
+    assert joined.sizes["t"] == low.sizes["t"] and joined.sizes["member"] == 2
+    rows = [line for line in grid_tables(joined) if line.startswith(("| 1 |", "| 2 |"))]
+    assert len(rows) == 4  # each a in the runout's table and in the height's
+    grows = [line for line in claims_table(joined) if "the runout grows with a" in line]
+    assert len(grows) == 1 and "| 1 of 1 |" in grows[0]
+    with pytest.raises(ValueError, match="aspect ratio 1 is in both a.nc and b.nc"):
+        joined_parts([low, low], ["a.nc", "b.nc"])
+    other_e0 = high.assign_coords(e0=[0.95])
+    with pytest.raises(ValueError, match="do not share their other axes"):
+        joined_parts([low, other_e0], ["low.nc", "other.nc"])
