@@ -2,7 +2,7 @@
 # three parts (paper_pair_2mm_low, _a7, _a9) of the check that the density orders judged at
 # 3.125 mm (paper_ensemble.yaml) hold at the paper's spacing; why the grid is split and how the
 # parts join: docs/studies.md, *A grid longer than a sitting*.
-# Cost: about 5.2 core-hours (twice the single 2 mm grid's a = 9), some 2.6 h on two cores.
+# Cost measured: 14,569 s of CPU, 2 h 7 min on two cores (docs/performance.md).
 name: paper_pair_2mm_a9
 description: "Yin et al. (2018) grid, a in {9} x e0 in {0.75, 0.85, 0.95, 1.05}, dx = 2 mm, two-member round-off ensembles"
 scene:
