@@ -60,7 +60,7 @@ study-slurm: install
 	$(VENV)/bin/sphsand status $(STUDY_FILE) --results results/$$name --brief || rc=1; exit $$rc
 
 # the study through a real one-node SLURM cluster on this machine (Debian's packages, installed
-# when missing; tests/cluster/slurm_one_node.sh): about 8 minutes on 2 cores
+# when missing; tests/cluster/slurm_one_node.sh): about 6 minutes on 2 idle cores
 test-cluster: install
 	bash tests/cluster/slurm_one_node.sh $(PY) -m pytest -q --cluster -m cluster tests/test_cluster.py
 
