@@ -101,8 +101,9 @@ def test_a_job_killed_at_its_time_limit_resumes_to_the_same_bits(slurm, tmp_path
     7.14 mm, the default cfl: 68,000 steps at about 450 a second on this project's machines; at
     10 mm it came to rest in 57 s on one of them, inside the limit, so the test tested nothing
     there): SLURM's SIGTERM at the limit makes the job write a checkpoint; Snakemake reports the
-    job failed with its log and finishes the other point (--keep-going, the profile's); status shows the killed point
-    checkpointed; the same command again resumes it (as often as the limit needs on this machine,
+    job failed with its log and finishes the other point (--keep-going, the profile's); status
+    shows the killed point checkpointed; the same command again resumes it (as often as the
+    limit needs on this machine,
     each killed piece moving the checkpoint on), and its record is the uninterrupted run's. A
     piece that finishes as the limit falls is timed out all the same and Snakemake deletes its
     record; the job has left its finished state in the checkpoint, and the next piece rebuilds
