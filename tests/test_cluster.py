@@ -103,11 +103,10 @@ def test_a_job_killed_at_its_time_limit_resumes_to_the_same_bits(slurm, tmp_path
     there): SLURM's SIGTERM at the limit makes the job write a checkpoint; Snakemake reports the
     job failed with its log and finishes the other point (--keep-going, the profile's); status
     shows the killed point checkpointed; the same command again resumes it (as often as the
-    limit needs on this machine,
-    each killed piece moving the checkpoint on), and its record is the uninterrupted run's. A
-    piece that finishes as the limit falls is timed out all the same and Snakemake deletes its
-    record; the job has left its finished state in the checkpoint, and the next piece rebuilds
-    the record from it."""
+    limit needs on this machine, each killed piece moving the checkpoint on), and its record is
+    the uninterrupted run's. A piece that finishes as the limit falls is timed out all the same
+    and Snakemake deletes its record; the job has left its finished state in the checkpoint, and
+    the next piece rebuilds the record from it."""
     scene = {**COLUMN, "spacing": 0.1 / 14}
     study = study_file(tmp_path, "slurm_limit", scene=scene, grid={"aspect_ratio": [0.5, 9.0], "e0": [0.95]},
                        threads=1, runtime=1)
@@ -123,7 +122,10 @@ def test_a_job_killed_at_its_time_limit_resumes_to_the_same_bits(slurm, tmp_path
     assert "Error in rule simulate" in said and f"logs/{label}.log" in said, said[-3000:]
     assert (results / "runs" / "a0.5_e0.95.nc").is_file()  # the other point went on
     assert (results / "checkpoints" / f"{label}.npz").is_file()
-    assert "checkpoint" in (results / "logs" / f"{label}.log").read_text()
+    first_log = (results / "logs" / f"{label}.log").read_text()
+    assert "checkpoint" in first_log, ("the first piece wrote no checkpoint: if its log says the column came to "
+                                       "rest, this machine ran it inside the limit and the column must be longer\n"
+                                       + first_log[-1000:])
     status = subprocess.run([sys.executable, "-m", "sphsand", "status", str(study), "--results", str(results)],
                             capture_output=True, text=True)
     assert "checkpointed" in status.stdout and "1 of 2 done" in status.stdout, status.stdout
